@@ -1,0 +1,13 @@
+# Google Benchmark binaries, peers in the same binary (<Case>/throwkit vs <Case>/<peer>).
+function(throwkit_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark throwkit_warnings)
+  target_compile_definitions(${name} PRIVATE THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+foreach(part kinematics walking collision srm planners)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
+    include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
+  endif()
+endforeach()

@@ -1,0 +1,161 @@
+#include "common.hpp"
+
+#include <throwkit/robots/loader.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace throwkit::cli
+{
+
+void addRobotOptions(CLI::App* sub, RobotOptions& options)
+{
+    sub->add_option("--robot", options.robot, "URDF of the robot (default: the shipped Hubo KHR-4)");
+    sub->add_option("--srdf", options.srdf, "SRDF of the robot (default: <urdf>.srdf beside it)");
+    sub->add_option("--package-path", options.packagePaths,
+                    "folder searched for package:// URIs (repeatable; ROS_PACKAGE_PATH is searched too)");
+}
+
+void addJointOptions(CLI::App* sub, RobotOptions& options)
+{
+    sub->add_option("--joints", options.joints,
+                    "joint values \"NAME=VALUE,NAME=VALUE\" [rad or m]; unnamed joints take the SRDF home (or 0)");
+    sub->add_option("--joints-file", options.jointsFile, "JSON file {\"NAME\": value} of joint values");
+}
+
+robots::Model loadRobot(const RobotOptions& options)
+{
+    robots::LoadOptions lo;
+    lo.packagePaths = options.packagePaths;
+    const std::string urdf = options.robot.empty() ? robots::defaultRobotPath() : options.robot;
+    return robots::loadModel(urdf, options.srdf, lo);
+}
+
+Eigen::VectorXd jointsFromOptions(const robots::Model& model, const RobotOptions& options)
+{
+    Eigen::VectorXd q = model.homeConfiguration();
+    if (!options.jointsFile.empty())
+    {
+        std::ifstream in(options.jointsFile);
+        if (!in)
+            throw InputError("--joints-file: cannot read '" + options.jointsFile + "'");
+        nlohmann::json j;
+        try
+        {
+            in >> j;
+        }
+        catch (const std::exception& e)
+        {
+            throw InputError("--joints-file '" + options.jointsFile + "': malformed JSON: " + e.what());
+        }
+        if (!j.is_object())
+            throw InputError("--joints-file '" + options.jointsFile + "': expected an object {\"NAME\": value}");
+        std::string text;
+        for (auto it = j.begin(); it != j.end(); ++it)
+        {
+            if (!it.value().is_number())
+                throw InputError("--joints-file '" + options.jointsFile + "': value of '" + it.key() +
+                                 "' is not a number");
+            std::ostringstream ss;
+            ss.precision(17);
+            ss << it.key() << "=" << it.value().get<double>();
+            text += (text.empty() ? "" : ",") + ss.str();
+        }
+        if (!text.empty())
+            robots::parseJointAssignments(model, text, q, "--joints-file '" + options.jointsFile + "'");
+    }
+    if (!options.joints.empty())
+        robots::parseJointAssignments(model, options.joints, q, "--joints");
+    return q;
+}
+
+void printJson(const nlohmann::json& value)
+{
+    std::cout << value.dump(2) << "\n";
+}
+
+void writeFileAtomic(const std::string& path, const std::string& content)
+{
+    const fs::path target(path);
+    fs::path dir = target.parent_path();
+    if (dir.empty())
+        dir = ".";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw InputError("cannot write '" + path + "': folder '" + dir.string() + "' does not exist");
+    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    const int fd = ::mkstemp(buf.data());
+    if (fd < 0)
+        throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+    const std::string tmp(buf.data());
+    size_t done = 0;
+    while (done < content.size())
+    {
+        const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+        if (w < 0)
+        {
+            if (errno == EINTR)
+                continue;
+            const std::string why = std::strerror(errno);
+            ::close(fd);
+            ::unlink(tmp.c_str());
+            throw InputError("cannot write '" + path + "': " + why);
+        }
+        done += static_cast<size_t>(w);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0)
+    {
+        const std::string why = std::strerror(errno);
+        ::unlink(tmp.c_str());
+        throw InputError("cannot write '" + path + "': " + why);
+    }
+    ::chmod(tmp.c_str(), 0644);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    {
+        const std::string why = std::strerror(errno);
+        ::unlink(tmp.c_str());
+        throw InputError("cannot write '" + path + "': " + why);
+    }
+}
+
+std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& flag)
+{
+    std::vector<double> out;
+    size_t start = 0;
+    while (start <= text.size())
+    {
+        size_t end = text.find(',', start);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string item = text.substr(start, end - start);
+        char* e = nullptr;
+        const double v = std::strtod(item.c_str(), &e);
+        if (item.empty() || e == item.c_str() || *e != '\0')
+            throw InputError(flag + ": '" + item + "' in \"" + text + "\" is not a number");
+        if (!std::isfinite(v))
+            throw InputError(flag + ": \"" + text + "\" has a non-finite value");
+        out.push_back(v);
+        start = end + 1;
+    }
+    if (count > 0 && out.size() != count)
+        throw InputError(flag + ": expected " + std::to_string(count) + " comma-separated numbers, got " +
+                         std::to_string(out.size()) + " in \"" + text + "\"");
+    return out;
+}
+
+}  // namespace throwkit::cli

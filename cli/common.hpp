@@ -1,0 +1,45 @@
+// throwkit CLI -- helpers shared by every command (flags, JSON output, atomic writes, error mapping).
+#pragma once
+
+#include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/model.hpp>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace throwkit::cli
+{
+
+/// Flags every robot-using command shares.
+struct RobotOptions
+{
+    std::string robot;                      ///< --robot (empty: the shipped Hubo KHR-4)
+    std::string srdf;                       ///< --srdf (empty: beside the URDF)
+    std::vector<std::string> packagePaths;  ///< --package-path (repeatable)
+    std::string joints;                     ///< --joints "NAME=VALUE,..."
+    std::string jointsFile;                 ///< --joints-file F.json
+};
+
+/// Add --robot, --srdf and --package-path to a subcommand.
+void addRobotOptions(CLI::App* sub, RobotOptions& options);
+/// Add --joints and --joints-file.
+void addJointOptions(CLI::App* sub, RobotOptions& options);
+/// Load the model the flags name. \throws InputError.
+robots::Model loadRobot(const RobotOptions& options);
+/// Home configuration (SRDF `home`, else zeros) with --joints / --joints-file applied. \throws InputError.
+Eigen::VectorXd jointsFromOptions(const robots::Model& model, const RobotOptions& options);
+
+/// Print one JSON object on stdout (pretty, newline-terminated).
+void printJson(const nlohmann::json& value);
+
+/// Write `content` to `path` through a temporary file in the same folder and a rename, so no reader ever
+/// sees half a file. \throws InputError naming the path when the folder is unwritable or the write fails.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+/// Parse "x,y,z" (or n comma-separated numbers) from a flag value. \throws InputError naming the flag.
+std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& flag);
+
+}  // namespace throwkit::cli

@@ -1,0 +1,21 @@
+add_library(robots
+  src/model.cpp
+  src/loader.cpp
+  src/kinematics.cpp
+  src/joint_parser.cpp)
+add_library(throwkit::robots ALIAS robots)
+set_target_properties(robots PROPERTIES OUTPUT_NAME throwkit_robots EXPORT_NAME robots)
+target_include_directories(robots PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(robots
+  PUBLIC Eigen3::Eigen
+  PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 $<BUILD_INTERFACE:throwkit_warnings>)
+target_include_directories(robots SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_compile_definitions(robots PRIVATE
+  THROWKIT_SOURCE_DATA_DIR="${THROWKIT_SOURCE_DATA_DIR}"
+  THROWKIT_INSTALL_DATA_DIR="${THROWKIT_INSTALL_DATA_DIR}")
+install(TARGETS robots EXPORT throwkit-targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

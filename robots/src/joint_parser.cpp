@@ -1,0 +1,55 @@
+#include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/loader.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+namespace throwkit::robots
+{
+
+void parseJointAssignments(const Model& model, const std::string& text, Eigen::VectorXd& q, const std::string& flag)
+{
+    if (q.size() != model.nq)
+        q = model.homeConfiguration();
+    std::set<std::string> seen;
+    size_t start = 0;
+    while (start < text.size())
+    {
+        size_t end = text.find(',', start);
+        if (end == std::string::npos)
+            end = text.size();
+        std::string item = text.substr(start, end - start);
+        start = end + 1;
+        // trim
+        const auto b = item.find_first_not_of(" \t");
+        const auto e = item.find_last_not_of(" \t");
+        if (b == std::string::npos)
+            throw InputError(flag + ": empty entry in \"" + text + "\" (expected NAME=VALUE,NAME=VALUE)");
+        item = item.substr(b, e - b + 1);
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+            throw InputError(flag + ": '" + item + "' is not NAME=VALUE");
+        const std::string name = item.substr(0, eq);
+        const std::string value = item.substr(eq + 1);
+        const int j = model.jointIndex(name);
+        if (j < 0)
+            throw InputError(flag + ": unknown joint '" + name + "' (see `throwkit robot info`)");
+        const int k = model.qIndex(name);
+        if (k < 0)
+            throw InputError(flag + ": joint '" + name + "' is " +
+                             (model.joints[static_cast<size_t>(j)].mimic ? "a mimic joint" : "fixed") +
+                             " and takes no value");
+        if (!seen.insert(name).second)
+            throw InputError(flag + ": joint '" + name + "' is given twice");
+        char* endp = nullptr;
+        const double v = std::strtod(value.c_str(), &endp);
+        if (endp == value.c_str() || *endp != '\0')
+            throw InputError(flag + ": value '" + value + "' of joint '" + name + "' is not a number");
+        if (!std::isfinite(v))
+            throw InputError(flag + ": value of joint '" + name + "' is not finite");
+        q[k] = v;
+    }
+}
+
+}  // namespace throwkit::robots

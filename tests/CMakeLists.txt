@@ -1,0 +1,25 @@
+# Test tree mirrors the library folders (OMPL-style). Each folder adds its own GoogleTest executables.
+include(GoogleTest)
+set(THROWKIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout (third-party models)")
+
+# throwkit_add_test(NAME SOURCES... LIBS ... [LABELS ...])
+function(throwkit_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main throwkit_warnings)
+  target_compile_definitions(${name} PRIVATE
+    THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    THROWKIT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    THROWKIT_SHARED_DIR="${THROWKIT_SHARED_DIR}")
+  if(T_LABELS)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+foreach(dir robots walking collision srm ik planners cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()

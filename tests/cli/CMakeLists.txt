@@ -1,0 +1,2 @@
+throwkit_add_test(test_cli_robot SOURCES test_cli_robot.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_robot throwkit_cli)
