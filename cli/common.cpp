@@ -27,6 +27,7 @@ void addRobotOptions(CLI::App* sub, RobotOptions& options)
     sub->add_option("--srdf", options.srdf, "SRDF of the robot (default: <urdf>.srdf beside it)");
     sub->add_option("--package-path", options.packagePaths,
                     "folder searched for package:// URIs (repeatable; ROS_PACKAGE_PATH is searched too)");
+    sub->add_flag("--no-srdf", options.noSrdf, "load the URDF alone (no groups, states or disabled pairs)");
 }
 
 void addJointOptions(CLI::App* sub, RobotOptions& options)
@@ -40,6 +41,9 @@ robots::Model loadRobot(const RobotOptions& options)
 {
     robots::LoadOptions lo;
     lo.packagePaths = options.packagePaths;
+    lo.findSrdfBesideUrdf = !options.noSrdf;
+    if (options.noSrdf && !options.srdf.empty())
+        throw InputError("--no-srdf and --srdf " + options.srdf + " contradict each other");
     const std::string urdf = options.robot.empty() ? robots::defaultRobotPath() : options.robot;
     return robots::loadModel(urdf, options.srdf, lo);
 }

@@ -19,6 +19,7 @@ struct RobotOptions
     std::string robot;                      ///< --robot (empty: the shipped Hubo KHR-4)
     std::string srdf;                       ///< --srdf (empty: beside the URDF)
     std::vector<std::string> packagePaths;  ///< --package-path (repeatable)
+    bool noSrdf = false;                    ///< --no-srdf: ignore any SRDF beside the URDF
     std::string joints;                     ///< --joints "NAME=VALUE,..."
     std::string jointsFile;                 ///< --joints-file F.json
 };

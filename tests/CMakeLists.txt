@@ -18,7 +18,7 @@ function(throwkit_add_test name)
   endif()
 endfunction()
 
-foreach(dir robots walking collision srm ik planners cli)
+foreach(dir robots walking collision srm ik planners cli install)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Install throwkit into a temporary prefix, then build and run a consumer that uses find_package(throwkit).
+set -euo pipefail
+build_dir="$1"; src_dir="$2"
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build_dir" --prefix "$prefix" >/dev/null
+cmake -S "$src_dir/tests/install/consumer" -B "$prefix/consumer-build" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$prefix/consumer-build" >/dev/null
+"$prefix/consumer-build/consumer" "$src_dir/tests/install/consumer/../../data/two_link.urdf"
+test -x "$prefix/bin/throwkit"
+test -f "$prefix/share/throwkit/robots/hubo_khr4/hubo_khr4.urdf"
+echo "install + find_package(throwkit) OK"
