@@ -11,6 +11,11 @@ target_include_directories(robots PUBLIC
 target_link_libraries(robots
   PUBLIC Eigen3::Eigen
   PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 $<BUILD_INTERFACE:throwkit_warnings>)
+# Eigen's fixed-size types change alignment (and so their ABI) with the instruction set: code that links our
+# libraries must be compiled with the same -march, so the flag is part of the exported interface.
+if(THROWKIT_NATIVE)
+  target_compile_options(robots PUBLIC -march=native)
+endif()
 target_include_directories(robots SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(robots PRIVATE
   THROWKIT_SOURCE_DATA_DIR="${THROWKIT_SOURCE_DATA_DIR}"
