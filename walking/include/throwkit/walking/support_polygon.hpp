@@ -1,0 +1,36 @@
+// throwkit::walking -- foot soles and support polygons (for the ZMP-inside-the-polygon checks).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+
+namespace throwkit::walking
+{
+
+/// A rectangular sole centred on the foot frame.
+struct FootGeometry
+{
+    double length = 0.21;  ///< along the foot's x axis [m] (Kajita 2001 §5: foot 0.21 m x 0.1 m)
+    double width = 0.10;   ///< along the foot's y axis [m]
+};
+
+/// A convex polygon of at most 8 vertices, counter-clockwise (no heap allocation).
+struct SupportPolygon
+{
+    std::array<Eigen::Vector2d, 8> vertices;
+    int size = 0;
+};
+
+/// The sole of one foot.
+/// \param[in] centre sole centre (x, y) [m]. \param[in] yaw heading [rad]. \param[in] foot sole size.
+SupportPolygon footPolygon(const Eigen::Vector2d& centre, double yaw, const FootGeometry& foot);
+
+/// Convex hull of two polygons (the double-support polygon of two soles).
+SupportPolygon convexHull(const SupportPolygon& a, const SupportPolygon& b);
+
+/// Signed distance of a point to the polygon boundary [m]: > 0 inside (distance to the nearest edge), < 0
+/// outside (minus the distance to the polygon).
+double signedDistance(const SupportPolygon& polygon, const Eigen::Vector2d& point);
+
+}  // namespace throwkit::walking
