@@ -6,10 +6,13 @@
 // columns of the rotation matrix). Nothing allocates: every buffer lives in Data.
 #include <throwkit/robots/kinematics.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace throwkit::robots
 {
+static_assert(sizeof(Transform) == 12 * sizeof(double), "Transform must be 9 rotation + 3 translation doubles");
 namespace
 {
 
@@ -53,54 +56,74 @@ inline void sincosAccurate(double x, double& s, double& c)
 }
 
 /// Pose of child link i from its parent's pose, with the joint at value v (sin s, cos c).
-inline void composeJoint(const Joint& j, const Transform& parent, double v, double s, double c, Transform& out)
+/// Written on raw column-major arrays: Eigen's 3-vector expressions leave most of the work unvectorized and
+/// copy temporaries, and this runs once per link per FK.
+/// P, pt: parent rotation (column-major, P[3*col + row]) and translation; R, t: the child's.
+__attribute__((always_inline)) inline void composeJoint(const Joint& j, const double* P, const double* pt, double v,
+                                                        double s, double c, double* R, double* t)
 {
-    // Frame of the joint at q = 0: parent * origin.
-    out.translation.noalias() = parent.rotation * j.origin.translation;
-    out.translation += parent.translation;
+    const double* o = j.origin.translation.data();
+    for (int r = 0; r < 3; ++r)
+        t[r] = pt[r] + P[r] * o[0] + P[3 + r] * o[1] + P[6 + r] * o[2];
+    double B[9];  // frame of the joint at q = 0: parent * origin
     if (j.originRotationIsIdentity)
-        out.rotation = parent.rotation;
+        for (int k = 0; k < 9; ++k)
+            B[k] = P[k];
     else
-        out.rotation.noalias() = parent.rotation * j.origin.rotation;
-    if (j.type == JointType::Fixed)
-        return;
-    if (j.type == JointType::Prismatic)
     {
-        out.translation.noalias() += v * (out.rotation * j.axis);
+        const double* O = j.origin.rotation.data();
+        for (int col = 0; col < 3; ++col)
+            for (int r = 0; r < 3; ++r)
+                B[3 * col + r] = P[r] * O[3 * col] + P[3 + r] * O[3 * col + 1] + P[6 + r] * O[3 * col + 2];
+    }
+    if (j.type == JointType::Fixed || j.type == JointType::Prismatic)
+    {
+        for (int k = 0; k < 9; ++k)
+            R[k] = B[k];
+        if (j.type == JointType::Prismatic)
+        {
+            const double* a = j.axis.data();
+            for (int r = 0; r < 3; ++r)
+                t[r] += v * (B[r] * a[0] + B[3 + r] * a[1] + B[6 + r] * a[2]);
+        }
         return;
     }
-    Eigen::Matrix3d& R = out.rotation;
     switch (j.axisKind)
     {
-        case AxisKind::X: {
-            // R * Rx(v): columns 1 and 2 rotate.
-            const Eigen::Vector3d c1 = R.col(1), c2 = R.col(2);
-            R.col(1) = c * c1 + s * c2;
-            R.col(2) = c * c2 - s * c1;
+        case AxisKind::X:  // B * Rx(v): columns 1 and 2 rotate
+            for (int r = 0; r < 3; ++r)
+            {
+                R[r] = B[r];
+                R[3 + r] = c * B[3 + r] + s * B[6 + r];
+                R[6 + r] = c * B[6 + r] - s * B[3 + r];
+            }
             break;
-        }
-        case AxisKind::Y: {
-            const Eigen::Vector3d c0 = R.col(0), c2 = R.col(2);
-            R.col(0) = c * c0 - s * c2;
-            R.col(2) = s * c0 + c * c2;
+        case AxisKind::Y:
+            for (int r = 0; r < 3; ++r)
+            {
+                R[r] = c * B[r] - s * B[6 + r];
+                R[3 + r] = B[3 + r];
+                R[6 + r] = s * B[r] + c * B[6 + r];
+            }
             break;
-        }
-        case AxisKind::Z: {
-            const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
-            R.col(0) = c * c0 + s * c1;
-            R.col(1) = c * c1 - s * c0;
+        case AxisKind::Z:
+            for (int r = 0; r < 3; ++r)
+            {
+                R[r] = c * B[r] + s * B[3 + r];
+                R[3 + r] = c * B[3 + r] - s * B[r];
+                R[6 + r] = B[6 + r];
+            }
             break;
-        }
         case AxisKind::General: {
-            // Rodrigues: Ra = c I + s [a]x + (1 - c) a a^T.
-            const Eigen::Vector3d& a = j.axis;
-            Eigen::Matrix3d Ra;
-            const double t = 1.0 - c;
-            Ra << c + t * a.x() * a.x(), t * a.x() * a.y() - s * a.z(), t * a.x() * a.z() + s * a.y(),
-                t * a.x() * a.y() + s * a.z(), c + t * a.y() * a.y(), t * a.y() * a.z() - s * a.x(),
-                t * a.x() * a.z() - s * a.y(), t * a.y() * a.z() + s * a.x(), c + t * a.z() * a.z();
-            const Eigen::Matrix3d R0 = R;
-            R.noalias() = R0 * Ra;
+            // Rodrigues: Ra = c I + s [a]x + (1 - c) a a^T (column-major), then R = B * Ra.
+            const double* a = j.axis.data();
+            const double w = 1.0 - c;
+            const double Ra[9] = {c + w * a[0] * a[0],        w * a[0] * a[1] + s * a[2], w * a[0] * a[2] - s * a[1],
+                                  w * a[0] * a[1] - s * a[2], c + w * a[1] * a[1],        w * a[1] * a[2] + s * a[0],
+                                  w * a[0] * a[2] + s * a[1], w * a[1] * a[2] - s * a[0], c + w * a[2] * a[2]};
+            for (int col = 0; col < 3; ++col)
+                for (int r = 0; r < 3; ++r)
+                    R[3 * col + r] = B[r] * Ra[3 * col] + B[3 + r] * Ra[3 * col + 1] + B[6 + r] * Ra[3 * col + 2];
             break;
         }
     }
@@ -162,11 +185,26 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
         for (Eigen::Index i = 1; i < n; ++i)
             sincosAccurate(v[i], sb[i], cb[i]);
     data.linkPose[0] = base;
+    // The pose just computed stays in locals: in depth-first order it is usually the next link's parent, and
+    // reading it back from memory would stall on store forwarding in this latency-bound chain of products.
+    double curR[9], curT[3], newR[9], newT[3];
+    std::copy(base.rotation.data(), base.rotation.data() + 9, curR);
+    std::copy(base.translation.data(), base.translation.data() + 3, curT);
     for (Eigen::Index i = 1; i < n; ++i)
     {
         const Joint& j = model.joints[static_cast<size_t>(i)];
-        composeJoint(j, data.linkPose[static_cast<size_t>(j.parentLink)], v[i], sb[i], cb[i],
-                     data.linkPose[static_cast<size_t>(i)]);
+        if (j.parentLink == i - 1)
+            composeJoint(j, curR, curT, v[i], sb[i], cb[i], newR, newT);
+        else
+        {
+            const Transform& P = data.linkPose[static_cast<size_t>(j.parentLink)];
+            composeJoint(j, P.rotation.data(), P.translation.data(), v[i], sb[i], cb[i], newR, newT);
+        }
+        Transform& out = data.linkPose[static_cast<size_t>(i)];
+        for (int k = 0; k < 9; ++k)
+            curR[k] = out.rotation.data()[k] = newR[k];
+        for (int k = 0; k < 3; ++k)
+            curT[k] = out.translation.data()[k] = newT[k];
     }
 }
 
@@ -179,17 +217,32 @@ const Transform& forwardKinematics(const Model& model, Data& data, const Chain& 
     double* v = data.scratch.data();
     double* sb = data.sinBuf.data();
     double* cb = data.cosBuf.data();
+    bool small = true;
     for (size_t k = 0; k < m; ++k)
+    {
         v[k] = jointValueOf(model.joints[static_cast<size_t>(links[k])], q);
-    for (size_t k = 0; k < m; ++k)
-        sincosAccurate(v[k], sb[k], cb[k]);
+        small &= std::fabs(v[k]) < 1e5;
+    }
+    if (small)
+        for (size_t k = 0; k < m; ++k)
+            sincosKernel(v[k], sb[k], cb[k]);
+    else
+        for (size_t k = 0; k < m; ++k)
+            sincosAccurate(v[k], sb[k], cb[k]);
     data.linkPose[0] = base;
+    // Along a chain each link's parent is the previous one: keep the running pose in locals (see above).
+    double curR[9], curT[3], newR[9], newT[3];
+    std::copy(base.rotation.data(), base.rotation.data() + 9, curR);
+    std::copy(base.translation.data(), base.translation.data() + 3, curT);
     for (size_t k = 0; k < m; ++k)
     {
         const int i = links[k];
-        const Joint& j = model.joints[static_cast<size_t>(i)];
-        composeJoint(j, data.linkPose[static_cast<size_t>(j.parentLink)], v[k], sb[k], cb[k],
-                     data.linkPose[static_cast<size_t>(i)]);
+        composeJoint(model.joints[static_cast<size_t>(i)], curR, curT, v[k], sb[k], cb[k], newR, newT);
+        Transform& out = data.linkPose[static_cast<size_t>(i)];
+        for (int r = 0; r < 9; ++r)
+            curR[r] = out.rotation.data()[r] = newR[r];
+        for (int r = 0; r < 3; ++r)
+            curT[r] = out.translation.data()[r] = newT[r];
     }
     return data.linkPose[static_cast<size_t>(chain.tip())];
 }
@@ -197,9 +250,19 @@ const Transform& forwardKinematics(const Model& model, Data& data, const Chain& 
 void computeJacobian(const Model& model, const Data& data, int link, const JointSubset& subset,
                      Eigen::Ref<Eigen::MatrixXd> J, const Eigen::Vector3d& pointInLink)
 {
-    J.setZero();
+    // Raw column writes: the columns are 6 contiguous doubles; Eigen's Ref with a runtime stride and 3-vector
+    // temporaries cost more than the arithmetic here.
+    double* Jd = J.data();
+    const Eigen::Index ld = J.outerStride();
+    const Eigen::Index cols = J.cols();
+    for (Eigen::Index c = 0; c < cols; ++c)
+        for (int r = 0; r < 6; ++r)
+            Jd[c * ld + r] = 0.0;
     const Transform& T = data.linkPose[static_cast<size_t>(link)];
-    const Eigen::Vector3d p = T.rotation * pointInLink + T.translation;
+    const double* TR = T.rotation.data();
+    double p[3];
+    for (int r = 0; r < 3; ++r)
+        p[r] = T.translation[r] + TR[r] * pointInLink[0] + TR[3 + r] * pointInLink[1] + TR[6 + r] * pointInLink[2];
     for (int i = link; i > 0; i = model.links[static_cast<size_t>(i)].parent)
     {
         const Joint& j = model.joints[static_cast<size_t>(i)];
@@ -209,15 +272,33 @@ void computeJacobian(const Model& model, const Data& data, int link, const Joint
         if (col < 0)
             continue;
         const Transform& Tj = data.linkPose[static_cast<size_t>(i)];
-        const Eigen::Vector3d a = Tj.rotation * j.axis;
-        const double m = j.mimic ? j.multiplier : 1.0;
-        if (j.type == JointType::Prismatic)
-            J.col(col).head<3>() += m * a;
-        else
+        const double* R = Tj.rotation.data();
+        double a[3];
+        switch (j.axisKind)
         {
-            J.col(col).head<3>() += m * a.cross(p - Tj.translation);
-            J.col(col).tail<3>() += m * a;
+            case AxisKind::X: a[0] = R[0], a[1] = R[1], a[2] = R[2]; break;
+            case AxisKind::Y: a[0] = R[3], a[1] = R[4], a[2] = R[5]; break;
+            case AxisKind::Z: a[0] = R[6], a[1] = R[7], a[2] = R[8]; break;
+            case AxisKind::General:
+                for (int r = 0; r < 3; ++r)
+                    a[r] = R[r] * j.axis[0] + R[3 + r] * j.axis[1] + R[6 + r] * j.axis[2];
+                break;
         }
+        const double m = j.mimic ? j.multiplier : 1.0;
+        double* Jc = Jd + static_cast<Eigen::Index>(col) * ld;
+        if (j.type == JointType::Prismatic)
+        {
+            for (int r = 0; r < 3; ++r)
+                Jc[r] += m * a[r];
+            continue;
+        }
+        const double d0 = p[0] - Tj.translation[0], d1 = p[1] - Tj.translation[1], d2 = p[2] - Tj.translation[2];
+        Jc[0] += m * (a[1] * d2 - a[2] * d1);
+        Jc[1] += m * (a[2] * d0 - a[0] * d2);
+        Jc[2] += m * (a[0] * d1 - a[1] * d0);
+        Jc[3] += m * a[0];
+        Jc[4] += m * a[1];
+        Jc[5] += m * a[2];
     }
 }
 
