@@ -43,10 +43,12 @@ target_compile_options(throwkit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno
 set(THROWKIT_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")
 set(THROWKIT_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/throwkit/robots")
 
+# Developers working on one module can leave others out of a build tree: -DTHROWKIT_EXCLUDE="srm;collision".
+set(THROWKIT_EXCLUDE "" CACHE STRING "Library folders to leave out of this build tree (development only)")
 set(THROWKIT_LIBRARIES robots)
 add_subdirectory(robots)
 foreach(lib walking collision srm ik planners)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt" AND NOT lib IN_LIST THROWKIT_EXCLUDE)
     add_subdirectory(${lib})
     list(APPEND THROWKIT_LIBRARIES ${lib})
   endif()

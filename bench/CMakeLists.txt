@@ -7,7 +7,7 @@ function(throwkit_add_benchmark name)
 endfunction()
 
 foreach(part kinematics walking collision srm planners)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake" AND NOT part IN_LIST THROWKIT_EXCLUDE)
     include("${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake")
   endif()
 endforeach()

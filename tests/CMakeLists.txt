@@ -19,7 +19,7 @@ function(throwkit_add_test name)
 endfunction()
 
 foreach(dir robots walking collision srm ik planners cli install)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt" AND NOT dir IN_LIST THROWKIT_EXCLUDE)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -77,7 +77,12 @@ Data::Data(const Model& model)
       cosBuf(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(model.joints.size()))),
       scratch(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.joints.size()))),
       subtreeMassMoment(model.links.size(), Eigen::Vector3d::Zero()),
-      subtreeMass(model.links.size(), 0.0)
+      subtreeMass(model.links.size(), 0.0),
+      omega(model.links.size()),
+      alpha(model.links.size()),
+      accel(model.links.size()),
+      force(model.links.size()),
+      moment(model.links.size())
 {
 }
 

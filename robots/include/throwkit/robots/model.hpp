@@ -179,6 +179,9 @@ public:
     std::vector<Eigen::Vector3d> subtreeMassMoment;  ///< sum m*com_world over each subtree
     std::vector<double> subtreeMass;
     Eigen::Vector3d com = Eigen::Vector3d::Zero();
+    /// Recursive Newton-Euler workspace (world frame): angular velocity and acceleration, linear acceleration
+    /// of each link origin, and the force / moment (about the link origin) each link's joint transmits.
+    std::vector<Eigen::Vector3d> omega, alpha, accel, force, moment;
 };
 
 }  // namespace throwkit::robots
