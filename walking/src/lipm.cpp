@@ -72,8 +72,9 @@ double Lipm::symmetryAxis(const Eigen::Vector2d& position, const Eigen::Vector2d
     const double w2 = omega_ * omega_;
     // Eq. 34: A = (g/z_c) x y - x' y'; eq. 35: B = (g/z_c)(x^2 - y^2) - (x'^2 - y'^2).
     const double a = w2 * position.x() * position.y() - velocity.x() * velocity.y();
-    const double b = w2 * (position.x() * position.x() - position.y() * position.y()) -
-                     (velocity.x() * velocity.x() - velocity.y() * velocity.y());
+    // (x - y)(x + y) rather than x^2 - y^2: exactly 0 when |x| = |y| even with fused multiply-adds.
+    const double b = w2 * (position.x() - position.y()) * (position.x() + position.y()) -
+                     (velocity.x() - velocity.y()) * (velocity.x() + velocity.y());
     if (b != 0.0)
     {
         return 0.5 * std::atan(2.0 * a / b);  // eq. 36
