@@ -506,7 +506,14 @@ void runWalk(const WalkOptions& o, const CLI::App& sub)
     const auto t2 = Clock::now();
     if (!o.output.empty())
     {
-        writeFileAtomic(o.output, toCsv(ref));
+        try
+        {
+            writeFileAtomic(o.output, toCsv(ref));
+        }
+        catch (const InputError& e)
+        {
+            throw InputError(std::string("-o/--output: ") + e.what());
+        }
     }
     const auto t3 = Clock::now();
 
