@@ -543,6 +543,7 @@ void runWalk(const WalkOptions& o, const CLI::App& sub)
         {"duration", ref.duration},
         {"rate_hz", ref.rate},
         {"com_height", ref.comHeight},
+        {"foot", {{"length", pattern.foot().length}, {"width", pattern.foot().width}}},
         {"footsteps", steps},
         {"stance", {{"left", footJson(f.stanceLeft)}, {"right", footJson(f.stanceRight)}}},
         {"phases", phases},
