@@ -2,11 +2,12 @@ set(THROWKIT_CLI_SOURCES main.cpp common.cpp robot_commands.cpp)
 set(THROWKIT_CLI_DEFS "")
 foreach(pair "walking;walk_command.cpp;THROWKIT_HAVE_WALKING"
              "collision;collision_commands.cpp;THROWKIT_HAVE_COLLISION"
-             "srm;srm_commands.cpp;THROWKIT_HAVE_SRM")
+             "srm;srm_commands.cpp;THROWKIT_HAVE_SRM"
+             "planners;throw_commands.cpp;THROWKIT_HAVE_PLANNERS")
   list(GET pair 0 lib)
   list(GET pair 1 src)
   list(GET pair 2 def)
-  if(TARGET ${lib} AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
+  if(TARGET ${lib} AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}" AND (NOT lib STREQUAL "planners" OR THROWKIT_HAVE_THROW_PLANNER))
     list(APPEND THROWKIT_CLI_SOURCES ${src})
     list(APPEND THROWKIT_CLI_DEFS ${def})
     list(APPEND THROWKIT_CLI_LIBS throwkit::${lib})
@@ -14,7 +15,12 @@ foreach(pair "walking;walk_command.cpp;THROWKIT_HAVE_WALKING"
 endforeach()
 add_executable(throwkit_cli ${THROWKIT_CLI_SOURCES})
 set_target_properties(throwkit_cli PROPERTIES OUTPUT_NAME throwkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(throwkit_cli PRIVATE ${THROWKIT_CLI_DEFS})
+target_compile_definitions(throwkit_cli PRIVATE ${THROWKIT_CLI_DEFS} THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(THROWKIT_HAVE_THROW_PLANNER)
+  find_package(ompl REQUIRED)
+  target_include_directories(throwkit_cli SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(throwkit_cli PRIVATE ${OMPL_LIBRARIES})
+endif()
 target_link_libraries(throwkit_cli PRIVATE throwkit::robots ${THROWKIT_CLI_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json
   throwkit_warnings)
 install(TARGETS throwkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,5 +14,7 @@ void registerWalkCommand(CLI::App& app);
 void registerCollisionCommands(CLI::App& app);
 /// `srm build|info|query|merge|export`
 void registerSrmCommands(CLI::App& app);
+/// `throw plan`
+void registerThrowCommands(CLI::App& app);
 
 }  // namespace throwkit::cli

@@ -23,6 +23,9 @@ int main(int argc, char** argv)
 #ifdef THROWKIT_HAVE_SRM
     throwkit::cli::registerSrmCommands(app);
 #endif
+#ifdef THROWKIT_HAVE_PLANNERS
+    throwkit::cli::registerThrowCommands(app);
+#endif
     if (argc > 1 && argv[1][0] != '-')
     {
         bool known = false;

@@ -7,6 +7,7 @@ PACKAGES=(
   libompl-dev libfcl-dev libccd-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev
   libassimp-dev python3-matplotlib python3-numpy
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
 )
 if [[ "${THROWKIT_SANITIZE:-}" != "" || "${THROWKIT_FUZZ:-}" != "" ]]; then
   PACKAGES+=(clang libclang-rt-14-dev)

@@ -61,6 +61,40 @@ std::vector<JerkPiece> JerkProfile::ramp(double speed, double maxAcceleration, d
     return {{t1, sign * J}, {t1, -sign * J}};
 }
 
+std::vector<JerkPiece> JerkProfile::restToRest(double distance, double maxVelocity, double maxAcceleration,
+                                               double maxJerk)
+{
+    if (!(distance >= 0) || !(maxVelocity > 0) || !(maxAcceleration > 0) || !(maxJerk > 0))
+        throw InputError("restToRest: distance must be >= 0 and the limits positive");
+    if (distance == 0)
+        return {};
+    // Distance covered by a symmetric ramp 0 -> v: v * (ramp time) / 2 (the speed curve is point-symmetric).
+    auto rampDistance = [&](double v) {
+        double t = 0;
+        for (const auto& p : ramp(v, maxAcceleration, maxJerk))
+            t += p.duration;
+        return v * t / 2;
+    };
+    double peak = maxVelocity;
+    if (2 * rampDistance(peak) > distance)
+    {
+        double lo = 0, hi = peak;
+        for (int it = 0; it < 200 && hi - lo > 1e-15 * maxVelocity; ++it)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (2 * rampDistance(mid) > distance ? hi : lo) = mid;
+        }
+        peak = lo;
+    }
+    std::vector<JerkPiece> pieces = ramp(peak, maxAcceleration, maxJerk);
+    const double cruise = (distance - 2 * rampDistance(peak)) / peak;
+    if (cruise > 0)
+        pieces.push_back({cruise, 0.0});
+    for (const auto& p : ramp(-peak, maxAcceleration, maxJerk))
+        pieces.push_back(p);
+    return pieces;
+}
+
 ReleaseProfile::ReleaseProfile(double releaseSpeed, const ReleaseProfileOptions& o) : speed_(releaseSpeed)
 {
     if (!(releaseSpeed > 0) || !std::isfinite(releaseSpeed))

@@ -68,3 +68,23 @@ TEST(ReleaseProfile, SamplesAtTheControlPeriod)
     for (size_t i = 1; i + 1 < t.size(); ++i)
         EXPECT_NEAR(t[i] - t[i - 1], 0.005, 1e-12);
 }
+
+TEST(JerkProfile, RestToRestCoversTheDistanceWithinLimits)
+{
+    for (double D : {1e-4, 0.01, 0.3, 1.0, 5.0})
+        for (double V : {0.5, 3.0})
+        {
+            const JerkProfile p(JerkProfile::restToRest(D, V, 8.0, 60.0));
+            EXPECT_NEAR(p.at(p.duration()).position, D, 1e-9 * std::max(1.0, D)) << D;
+            EXPECT_NEAR(p.at(p.duration()).velocity, 0, 1e-9);
+            EXPECT_NEAR(p.at(p.duration()).acceleration, 0, 1e-9);
+            for (double t = 0; t <= p.duration(); t += p.duration() / 997)
+            {
+                const MotionState s = p.at(t);
+                EXPECT_LE(s.velocity, V * (1 + 1e-12));
+                EXPECT_GE(s.velocity, -1e-12);
+                EXPECT_LE(std::fabs(s.acceleration), 8.0 + 1e-9);
+                EXPECT_LE(std::fabs(s.jerk), 60.0);
+            }
+        }
+}

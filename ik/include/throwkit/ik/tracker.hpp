@@ -4,6 +4,7 @@
 #include <throwkit/robots/kinematics.hpp>
 #include <throwkit/robots/model.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <vector>
@@ -34,6 +35,11 @@ struct TrackerOptions
     /// its orientation at the first target), 0 = position only.
     double orientationWeight = 0.0;
     bool enforceLimits = true;      ///< clamp every iterate into the joint limits
+    /// Per-joint weights w_k (dim = group size; empty = all 1): the step becomes W J^T e (JT) or
+    /// W J^T (J W J^T + lambda^2 I)^-1 e (DLS), the minimum of sum dq_k^2 / w_k. With w_k = vmax_k^2 the
+    /// tracker spreads the motion over the joints in proportion to their velocity limits (weighted
+    /// pseudo-inverse; Whitney 1969), which is what a fast throw needs.
+    Eigen::VectorXd jointWeights;
 };
 
 /// Result of solving for one target.
@@ -59,6 +65,15 @@ public:
     /// `data` holds FK of q on return.
     TrackResult solve(robots::Data& data, Eigen::VectorXd& q, const Eigen::Vector3d& target);
 
+    /// Like solve(), with every group joint also kept inside [lower_k, upper_k] (dim = group size, group order;
+    /// intersected with the joint limits). Each iteration solves the weighted least-squares step with the
+    /// saturation-in-the-null-space rule (Flacco, De Luca and Khatib, ICRA 2012, "Motion control of redundant
+    /// robots under joint constraints: saturation in the null space"): the joint that would leave its bounds
+    /// the most is held at its bound and the step is solved again with the others, until none leaves its
+    /// bounds. With bounds q_prev +- vmax dt this tracks a path while every joint stays within its speed limit.
+    TrackResult solveBounded(robots::Data& data, Eigen::VectorXd& q, const Eigen::Vector3d& target,
+                             const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+
     /// Set the reference orientation of the soft orientation term (world rotation of the link).
     void setReferenceOrientation(const Eigen::Matrix3d& R) { referenceRotation_ = R; hasReference_ = true; }
     const TrackerOptions& options() const { return options_; }
@@ -74,7 +89,10 @@ private:
     Eigen::MatrixXd J_;       // 6 x n
     Eigen::MatrixXd Jw_;      // rows used: 3 (position) or 6 (with orientation)
     Eigen::VectorXd e_, dq_, JJte_;
-    Eigen::MatrixXd JJt_;
+    Eigen::MatrixXd JJt_, WJt_;
+    Eigen::VectorXd lo_, hi_, step_, rhs_;
+    std::vector<char> saturated_;
+    Eigen::LLT<Eigen::MatrixXd> llt_;
     Eigen::Matrix3d referenceRotation_ = Eigen::Matrix3d::Identity();
     bool hasReference_ = false;
 };

@@ -43,6 +43,12 @@ public:
     /// maxAcceleration). Negative `speed` ramps down.
     static std::vector<JerkPiece> ramp(double speed, double maxAcceleration, double maxJerk);
 
+    /// A rest-to-rest move over `distance` (> 0) with |v| <= maxVelocity, |a| <= maxAcceleration,
+    /// |j| <= maxJerk: ramp up, cruise, ramp down (the classic 7-piece S-curve; the peak speed is lowered by
+    /// bisection when the distance is too short to reach maxVelocity).
+    static std::vector<JerkPiece> restToRest(double distance, double maxVelocity, double maxAcceleration,
+                                             double maxJerk);
+
 private:
     std::vector<JerkPiece> pieces_;
     std::vector<MotionState> startStates_;

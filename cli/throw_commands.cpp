@@ -1,0 +1,373 @@
+// `throwkit throw plan`: the whole throw, written as plan.json, trajectory.csv, trajectory.traj and figures.
+#include "commands.hpp"
+#include "common.hpp"
+
+#include <throwkit/collision/checker.hpp>
+#include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/robots/kinematics.hpp>
+#include <throwkit/srm/cache.hpp>
+
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace throwkit::cli
+{
+namespace
+{
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// hubo-read-trajectory column order (hubo-facts §5, HRT src/hubo-read-trajectory.c).
+const char* kHuboTrajOrder[40] = {"RHY", "RHR", "RHP", "RKN", "RAP", "RAR", "LHY", "LHR", "LHP", "LKN",
+                                  "LAP", "LAR", "RSP", "RSR", "RSY", "REB", "RWY", "RWR", "RWP", "LSP",
+                                  "LSR", "LSY", "LEB", "LWY", "LWR", "LWP", "NKY", "NK1", "NK2", "WST",
+                                  "RF1", "RF2", "RF3", "RF4", "RF5", "LF1", "LF2", "LF3", "LF4", "LF5"};
+
+nlohmann::json vec(const Eigen::Vector3d& v)
+{
+    return {v.x(), v.y(), v.z()};
+}
+
+nlohmann::json num(double v)
+{
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+struct ThrowArgs
+{
+    RobotOptions robot;
+    double speed = NAN, elevationDeg = 45.0, azimuthDeg = 0.0, hold = 0.1, wristBoost = 0.0;
+    std::string target, group = "right_arm_waist", ee = "ball", srmFile, cacheDir, out, ikMethod = "jt";
+    std::uint64_t seed = 1, samples = 1000000;
+    bool step = false, json = false, minSpeedElevation = false, elevationGiven = false;
+    double maxAccel = 60.0, maxJerk = 1500.0, rate = 200.0;
+    int maxDraws = 3000;
+    std::string logLevel = "warn";
+};
+
+std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan)
+{
+    std::ostringstream s;
+    s.precision(10);
+    s << "t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz";
+    for (int k = 0; k < model.nq; ++k)
+        s << "," << model.qName(k);
+    s << "\n";
+    const Eigen::Quaterniond bq(plan.base.rotation);
+    for (size_t i = 0; i < plan.q.size(); ++i)
+    {
+        s << plan.times[i] << "," << plan.base.translation.x() << "," << plan.base.translation.y() << ","
+          << plan.base.translation.z() << "," << bq.w() << "," << bq.x() << "," << bq.y() << "," << bq.z();
+        for (int k = 0; k < model.nq; ++k)
+            s << "," << plan.q[i][k];
+        s << "\n";
+    }
+    return s.str();
+}
+
+/// The 40-column hubo-read-trajectory file, or empty when the model lacks one of the Hubo joints.
+std::string trajectoryTraj(const robots::Model& model, const planners::ThrowPlan& plan)
+{
+    int cols[40];
+    for (int c = 0; c < 40; ++c)
+        if ((cols[c] = model.qIndex(kHuboTrajOrder[c])) < 0)
+            return "";
+    std::ostringstream s;
+    s.precision(8);
+    for (const auto& q : plan.q)
+    {
+        for (int c = 0; c < 40; ++c)
+            s << (c ? " " : "") << q[cols[c]];
+        s << "\n";
+    }
+    return s.str();
+}
+
+nlohmann::json planJson(const robots::Model& model, const planners::ThrowPlan& plan, const ThrowArgs& a,
+                        const planners::ThrowRequest& req, const std::string& srmPath, bool cacheHit)
+{
+    nlohmann::json request = {{"group", req.group},
+                              {"ee", req.ee},
+                              {"hold", req.profile.hold},
+                              {"seed", req.seed},
+                              {"max_ball_acceleration", req.profile.maxAcceleration},
+                              {"max_ball_jerk", req.profile.maxJerk},
+                              {"control_period", req.profile.controlPeriod},
+                              {"wrist_boost", req.wristBoost},
+                              {"step", a.step},
+                              {"srm", srmPath},
+                              {"srm_cache_hit", cacheHit}};
+    if (req.hasTarget)
+        request["target"] = vec(req.target);
+    else
+    {
+        request["speed"] = req.speed;
+        request["elevation_deg"] = a.elevationDeg;
+        request["azimuth_deg"] = a.azimuthDeg;
+    }
+    const auto& r = plan.release;
+    nlohmann::json joints = nlohmann::json::array();
+    for (int k = 0; k < model.nq; ++k)
+        joints.push_back(model.qName(k));
+    nlohmann::json timing = nlohmann::json::object();
+    for (const auto& [k, v] : plan.timingMs)
+        timing[k] = v;
+    const auto& c = plan.checks;
+    const Eigen::Vector3d req_v = plan.requestedVelocity;
+    const double angleErr =
+        std::acos(std::clamp(req_v.normalized().dot(r.velocity.normalized()), -1.0, 1.0)) / kDeg;
+    return {
+        {"robot", {{"name", model.name}, {"hash", model.contentHash}}},
+        {"request", request},
+        {"release",
+         {{"time", r.time},
+          {"position", vec(r.position)},
+          {"velocity", vec(r.velocity)},
+          {"speed", r.speed},
+          {"elevation_deg", r.elevation / kDeg},
+          {"azimuth_deg", r.azimuth / kDeg},
+          {"requested_velocity", vec(req_v)},
+          {"speed_error", (r.speed - req_v.norm()) / req_v.norm()},
+          {"direction_error_deg", angleErr},
+          {"velocity_with_wrist_boost", vec(plan.boostedVelocity)},
+          {"joints_only_speed", r.speed}}},
+        {"ball",
+         {{"landing", vec(plan.flight.landing)},
+          {"flight_time", plan.flight.time},
+          {"reached_target_height", plan.flight.reached},
+          {"crosses_plate", plan.crossesPlate},
+          {"plate_distance", plan.plateDistance},
+          {"drag", req.ball.drag}}},
+        {"trajectory",
+         {{"file", "trajectory.csv"},
+          {"traj_file", "trajectory.traj"},
+          {"rate_hz", req.rateHz},
+          {"duration", plan.times.back()},
+          {"samples", plan.times.size()},
+          {"joints", joints},
+          {"group_joints", plan.groupJoints},
+          {"phases",
+           {{"setup", {0, plan.throwStart}},
+            {"throw", {plan.throwStart, plan.throwEnd}},
+            {"hold", {plan.holdStart, plan.holdEnd}},
+            {"return", {plan.throwEnd, static_cast<int>(plan.times.size()) - 1}}}}}},
+        {"checks",
+         {{"self_collision_free", c.selfCollisionFree},
+          {"within_position_limits", c.withinPositionLimits},
+          {"max_velocity_ratio", c.maxVelocityRatio},
+          {"max_velocity_joint", c.maxVelocityJoint},
+          {"max_torque_ratio", c.maxTorqueRatio},
+          {"max_torque_joint", c.maxTorqueJoint},
+          {"torque_checked_joints", c.torqueJoints},
+          {"zmp_min_margin", num(c.zmpMinMargin)},
+          {"com_min_margin", num(c.comMinMargin)},
+          {"all_passed", c.allPassed()}}},
+        {"tracking",
+         {{"max_error", plan.maxTrackingError},
+          {"max_hold_error", plan.maxHoldTrackingError},
+          {"line_length", plan.lineLength},
+          {"srm_draws", plan.draws},
+          {"srm_start_pose", plan.startPose}}},
+        {"setup", {{"waypoints", plan.setupWaypoints}, {"direct", plan.setupDirect}}},
+        {"return", {{"waypoints", plan.returnWaypoints}, {"direct", plan.returnDirect}}},
+        {"timing_ms", timing},
+        {"seed", plan.seed}};
+}
+
+void setOmplLogLevel(const std::string& level)
+{
+    if (level == "debug")
+        ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+    else if (level == "info")
+        ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+    else if (level == "warn")
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    else if (level == "error")
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    else if (level == "none")
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    else
+        throw InputError("--log-level: '" + level + "' is not one of debug, info, warn, error, none");
+}
+
+/// Draw the figures with Debian's matplotlib; a missing python is a warning, not an error.
+void drawFigures(const std::string& dir)
+{
+    const std::string script = std::string(THROWKIT_SOURCE_DIR) + "/scripts/plot_throw.py";
+    std::error_code ec;
+    if (!fs::exists(script, ec) || !fs::exists("/usr/bin/python3", ec))
+    {
+        std::cerr << "note: figures skipped (no /usr/bin/python3 or " << script << ")\n";
+        return;
+    }
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' >&2";
+    if (std::system(cmd.c_str()) != 0)
+        std::cerr << "warning: drawing the figures failed (" << cmd << ")\n";
+}
+
+}  // namespace
+
+void registerThrowCommands(CLI::App& app)
+{
+    auto* thr = app.add_subcommand("throw", "plan throws");
+    thr->require_subcommand(1);
+    auto args = std::make_shared<ThrowArgs>();
+    auto* plan = thr->add_subcommand("plan", "plan a whole throw: SRM start, JT tracking, OMPL setup, timing, checks");
+    addRobotOptions(plan, args->robot);
+    plan->add_option("--speed", args->speed, "release speed [m/s]");
+    plan->add_option("--elevation-deg", args->elevationDeg, "release elevation above horizontal [deg] (default 45)")
+        ->each([a = args.get()](const std::string&) { a->elevationGiven = true; });
+    plan->add_option("--azimuth-deg", args->azimuthDeg, "release azimuth about +z, 0 = +x [deg]");
+    plan->add_option("--target", args->target, "target point x,y,z [m, world]; the speed follows from the flight");
+    plan->add_flag("--min-speed-elevation", args->minSpeedElevation,
+                   "with --target: use the elevation that needs the least speed");
+    plan->add_option("--hold", args->hold, "time at the release speed, centred on the release [s] (default 0.1)");
+    plan->add_option("--group", args->group, "planning group (default right_arm_waist, the paper's)");
+    plan->add_option("--ee", args->ee, "end-effector frame that carries the ball (default ball)");
+    plan->add_flag("--step", args->step, "whole-body throw with a step (needs the whole-body planner)");
+    plan->add_option("--wrist-boost", args->wristBoost, "spring-loaded wrist: speed added along the release [m/s]");
+    plan->add_option("--srm", args->srmFile, "sparse reachable map file (default: the cache, built when missing)");
+    plan->add_option("--cache-dir", args->cacheDir, "SRM cache folder (default $XDG_CACHE_HOME/throwkit/srm)");
+    plan->add_option("--samples", args->samples, "samples of the map built into the cache (default 1000000)");
+    plan->add_option("--seed", args->seed, "seed of every random choice (default 1)");
+    plan->add_option("--max-accel", args->maxAccel, "ball acceleration limit along the line [m/s^2] (default 60)");
+    plan->add_option("--max-jerk", args->maxJerk, "ball jerk limit along the line [m/s^3] (default 1500)");
+    plan->add_option("--rate", args->rate, "sample rate of the trajectory [Hz] (default 200)");
+    plan->add_option("--max-draws", args->maxDraws, "L_d(0) draws before giving up (default 3000)");
+    plan->add_option("--ik", args->ikMethod, "jt (Jacobian transpose, eq. 5) or dls (damped least squares)");
+    plan->add_option("--log-level", args->logLevel, "OMPL log level: debug, info, warn (default), error, none");
+    plan->add_option("-o,--output", args->out, "output folder for plan.json, trajectory.csv/.traj and figures");
+    plan->add_flag("--json", args->json, "print plan.json on stdout");
+    plan->callback([args]() {
+        const ThrowArgs& a = *args;
+        setOmplLogLevel(a.logLevel);
+        if (a.step)
+            throw InputError("--step: the stepping whole-body throw is not implemented yet (issue 7)");
+        planners::ThrowRequest req;
+        req.group = a.group;
+        req.ee = a.ee;
+        req.seed = a.seed;
+        if (!a.target.empty())
+        {
+            const auto t = parseNumberList(a.target, 3, "--target");
+            req.hasTarget = true;
+            req.target = Eigen::Vector3d(t[0], t[1], t[2]);
+            if (!std::isnan(a.speed))
+                throw InputError("--speed and --target exclude each other: the target fixes the speed");
+            req.minimumSpeedElevation = a.minSpeedElevation && !a.elevationGiven;
+        }
+        else
+        {
+            if (std::isnan(a.speed))
+                throw InputError("give --speed V (with --elevation-deg, --azimuth-deg) or --target x,y,z");
+            if (!(a.speed > 0) || !std::isfinite(a.speed))
+                throw InputError("--speed: must be a positive number of m/s");
+            req.speed = a.speed;
+        }
+        for (auto [v, flag] : {std::pair{a.elevationDeg, "--elevation-deg"}, {a.azimuthDeg, "--azimuth-deg"},
+                               {a.hold, "--hold"}, {a.wristBoost, "--wrist-boost"}, {a.maxAccel, "--max-accel"},
+                               {a.maxJerk, "--max-jerk"}, {a.rate, "--rate"}})
+            if (!std::isfinite(v))
+                throw InputError(std::string(flag) + ": not a finite number");
+        if (a.hold < 0)
+            throw InputError("--hold: must be >= 0 s");
+        if (a.wristBoost < 0)
+            throw InputError("--wrist-boost: must be >= 0 m/s");
+        if (!(a.maxAccel > 0) || !(a.maxJerk > 0))
+            throw InputError("--max-accel / --max-jerk: must be positive");
+        if (!(a.rate > 0) || a.rate > 10000)
+            throw InputError("--rate: must be in (0, 10000] Hz");
+        if (a.maxDraws <= 0)
+            throw InputError("--max-draws: must be positive");
+        if (a.samples == 0)
+            throw InputError("--samples: must be positive");
+        if (a.ikMethod == "dls")
+            req.ik.method = ik::Method::DampedLeastSquares;
+        else if (a.ikMethod != "jt")
+            throw InputError("--ik: '" + a.ikMethod + "' is not jt or dls");
+        req.elevation = a.elevationDeg * kDeg;
+        req.azimuth = a.azimuthDeg * kDeg;
+        req.profile.hold = a.hold;
+        req.profile.maxAcceleration = a.maxAccel;
+        req.profile.maxJerk = a.maxJerk;
+        req.profile.controlPeriod = 1.0 / a.rate;
+        req.rateHz = a.rate;
+        req.maxDraws = a.maxDraws;
+        req.wristBoost = a.wristBoost;
+
+        const robots::Model model = loadRobot(a.robot);
+        if (!model.group(a.group))
+            throw InputError("--group: unknown planning group '" + a.group + "'");
+        if (model.linkIndex(a.ee) < 0)
+            throw InputError("--ee: unknown link '" + a.ee + "'");
+        const collision::CollisionModel cm(model);
+        srm::SparseReachableMap map;
+        std::string srmPath = a.srmFile;
+        bool cacheHit = false;
+        if (!a.srmFile.empty())
+            map = srm::SparseReachableMap::load(a.srmFile, srm::LoadExpectations::forModel(model, a.group, a.ee));
+        else
+        {
+            srm::BuildOptions bo;
+            bo.group = a.group;
+            bo.ee = a.ee;
+            bo.samples = a.samples;
+            srm::CacheReport report;
+            const std::string dir = srm::cacheDirectory(a.cacheDir);
+            srm::SrmBuilder probe(model, bo);
+            std::error_code ec;
+            if (!fs::exists(srm::cachePath(probe, dir), ec))
+                std::cerr << "building the " << a.group << " / " << a.ee << " map (" << a.samples
+                          << " samples) into the cache " << dir << " ...\n";
+            map = srm::findOrBuild(model, bo, dir, &report);
+            srmPath = report.path;
+            cacheHit = report.cacheHit;
+        }
+        const planners::ThrowPlan p = planners::planThrow(model, cm, map, req);
+        const nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
+        if (!a.out.empty())
+        {
+            std::error_code ec;
+            fs::create_directories(a.out, ec);
+            if (ec || !fs::is_directory(a.out))
+                throw InputError("-o: cannot create the output folder '" + a.out + "': " + ec.message());
+            writeFileAtomic((fs::path(a.out) / "trajectory.csv").string(), trajectoryCsv(model, p));
+            const std::string traj = trajectoryTraj(model, p);
+            if (!traj.empty())
+                writeFileAtomic((fs::path(a.out) / "trajectory.traj").string(), traj);
+            else
+                std::cerr << "note: trajectory.traj skipped: the model lacks the 40 Hubo joint names\n";
+            writeFileAtomic((fs::path(a.out) / "plan.json").string(), out.dump(2) + "\n");
+            drawFigures(a.out);
+        }
+        if (a.json)
+            printJson(out);
+        else
+        {
+            const auto& r = p.release;
+            std::printf("release at t = %.3f s: %.3f m/s at %.2f deg elevation, %.2f deg azimuth (requested %.3f m/s)\n",
+                        r.time, r.speed, r.elevation / kDeg, r.azimuth / kDeg, p.requestedVelocity.norm());
+            std::printf("checks: collision-free %s, position limits %s, velocity ratio %.3f (%s), torque ratio %.3f "
+                        "(%s), ZMP margin %.4f m, CoM margin %.4f m\n",
+                        p.checks.selfCollisionFree ? "yes" : "NO", p.checks.withinPositionLimits ? "yes" : "NO",
+                        p.checks.maxVelocityRatio, p.checks.maxVelocityJoint.c_str(), p.checks.maxTorqueRatio,
+                        p.checks.maxTorqueJoint.c_str(), p.checks.zmpMinMargin, p.checks.comMinMargin);
+            std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
+                        p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
+            if (!a.out.empty())
+                std::printf("wrote %s/{plan.json, trajectory.csv, trajectory.traj}\n", a.out.c_str());
+        }
+    });
+}
+
+}  // namespace throwkit::cli

@@ -1,0 +1,640 @@
+#include <throwkit/planners/throw_planner.hpp>
+
+#include <throwkit/robots/dynamics.hpp>
+#include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/kinematics.hpp>
+#include <throwkit/srm/hash.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <sstream>
+
+namespace throwkit::planners
+{
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string fmt(double v, int precision = 3)
+{
+    std::ostringstream s;
+    s.precision(precision);
+    s << std::fixed << v;
+    return s.str();
+}
+
+// ---- support polygon -------------------------------------------------------------------------------------
+
+using Point2 = Eigen::Vector2d;
+
+double cross2(const Point2& o, const Point2& a, const Point2& b)
+{
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Convex hull, counter-clockwise (Andrew's monotone chain).
+std::vector<Point2> convexHull(std::vector<Point2> pts)
+{
+    std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) {
+        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    if (pts.size() < 3)
+        return pts;
+    std::vector<Point2> h(2 * pts.size());
+    size_t k = 0;
+    for (size_t i = 0; i < pts.size(); ++i)
+    {
+        while (k >= 2 && cross2(h[k - 2], h[k - 1], pts[i]) <= 0)
+            --k;
+        h[k++] = pts[i];
+    }
+    for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i)
+    {
+        while (k >= t && cross2(h[k - 2], h[k - 1], pts[i - 1]) <= 0)
+            --k;
+        h[k++] = pts[i - 1];
+    }
+    h.resize(k - 1);
+    return h;
+}
+
+/// Signed distance of p to a convex polygon (ccw): positive inside (distance to the nearest edge).
+double signedDistance(const std::vector<Point2>& poly, const Point2& p)
+{
+    if (poly.size() < 3)
+        return -std::numeric_limits<double>::infinity();
+    bool inside = true;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < poly.size(); ++i)
+    {
+        const Point2& a = poly[i];
+        const Point2& b = poly[(i + 1) % poly.size()];
+        const Point2 e = b - a;
+        if (cross2(a, b, p) < 0)
+            inside = false;
+        const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (a + t * e - p).norm());
+    }
+    return inside ? best : -best;
+}
+
+/// The feet's support polygon at a configuration: ground-level corners of the collision boxes of the links
+/// carrying left_sole / right_sole (their bottom faces), convex hull in the world x-y plane.
+std::vector<Point2> supportPolygon(const robots::Model& model, const robots::Data& kin)
+{
+    std::vector<Point2> pts;
+    for (const char* sole : {"left_sole", "right_sole"})
+    {
+        const int s = model.linkIndex(sole);
+        if (s < 0)
+            continue;
+        const double groundZ = kin.linkPose[static_cast<size_t>(s)].translation.z();
+        const int foot = model.links[static_cast<size_t>(s)].parent;
+        for (const auto& g : model.links[static_cast<size_t>(foot)].collisions)
+        {
+            if (g.shape != robots::CollisionGeometry::Shape::Box)
+                continue;
+            const robots::Transform T = kin.linkPose[static_cast<size_t>(foot)] * g.origin;
+            for (int c = 0; c < 8; ++c)
+            {
+                const Eigen::Vector3d corner(((c & 1) ? 0.5 : -0.5) * g.size.x(), ((c & 2) ? 0.5 : -0.5) * g.size.y(),
+                                             ((c & 4) ? 0.5 : -0.5) * g.size.z());
+                const Eigen::Vector3d w = T.act(corner);
+                if (std::fabs(w.z() - groundZ) < 2e-3)
+                    pts.emplace_back(w.x(), w.y());
+            }
+        }
+    }
+    return convexHull(pts);
+}
+
+/// Joints on the path from the root to a sole: their torques depend on how the ground reaction splits
+/// between the feet, which a fixed-pelvis inverse dynamics does not model (docs/design.md).
+std::vector<bool> legJoints(const robots::Model& model)
+{
+    std::vector<bool> leg(static_cast<size_t>(model.nq), false);
+    for (const char* sole : {"left_sole", "right_sole"})
+        for (int l = model.linkIndex(sole); l > 0; l = model.links[static_cast<size_t>(l)].parent)
+        {
+            const auto& j = model.joints[static_cast<size_t>(l)];
+            if (j.qIndex >= 0)
+                leg[static_cast<size_t>(j.qIndex)] = true;
+        }
+    return leg;
+}
+
+}  // namespace
+
+robots::Transform standingBase(const robots::Model& model)
+{
+    robots::Transform base;
+    const int l = model.linkIndex("left_sole"), r = model.linkIndex("right_sole");
+    if (l < 0 || r < 0)
+        return base;
+    robots::Data d(model);
+    robots::forwardKinematics(model, d, model.homeConfiguration());
+    const Eigen::Vector3d mid =
+        0.5 * (d.linkPose[static_cast<size_t>(l)].translation + d.linkPose[static_cast<size_t>(r)].translation);
+    base.translation = -mid;
+    return base;
+}
+
+Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
+                             const std::vector<Eigen::VectorXd>& q, const robots::Transform& base, int eeLink, int i)
+{
+    const int n = static_cast<int>(q.size());
+    const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
+    if (a == b)
+        return Eigen::Vector3d::Zero();
+    robots::Data d(model);
+    robots::forwardKinematics(model, d, q[static_cast<size_t>(a)], base);
+    const Eigen::Vector3d pa = d.linkPose[static_cast<size_t>(eeLink)].translation;
+    robots::forwardKinematics(model, d, q[static_cast<size_t>(b)], base);
+    const Eigen::Vector3d pb = d.linkPose[static_cast<size_t>(eeLink)].translation;
+    return (pb - pa) / (times[static_cast<size_t>(b)] - times[static_cast<size_t>(a)]);
+}
+
+PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
+                         const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
+                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil)
+{
+    PlanChecks c;
+    c.selfCollisionFree = true;
+    c.withinPositionLimits = true;
+    c.zmpMinMargin = std::numeric_limits<double>::infinity();
+    c.comMinMargin = std::numeric_limits<double>::infinity();
+    const std::vector<bool> leg = legJoints(model);
+    for (int k = 0; k < model.nq; ++k)
+        if (!leg[static_cast<size_t>(k)] && model.effortLimits[k] > 0)
+            c.torqueJoints.push_back(model.qName(k));
+    robots::Data kin(model), kinBase(model);
+    collision::CollisionData cd(cm);
+    const int n = static_cast<int>(q.size());
+    Eigen::VectorXd v(model.nq), a(model.nq), tau(model.nq);
+    const bool balance = model.linkIndex("left_sole") >= 0 && model.linkIndex("right_sole") >= 0;
+    for (int i = 0; i < n; ++i)
+    {
+        const Eigen::VectorXd& qi = q[static_cast<size_t>(i)];
+        for (int k = 0; k < model.nq; ++k)
+            if (qi[k] < model.lowerLimits[k] - 1e-9 || qi[k] > model.upperLimits[k] + 1e-9)
+                c.withinPositionLimits = false;
+        // Collision in the root frame (the checker's ground is expressed there).
+        robots::forwardKinematics(model, kin, qi);
+        if (collision::check(cm, cd, kin) != collision::Verdict::Free)
+        {
+            c.selfCollisionFree = false;
+            ++c.collidingSamples;
+        }
+        // Central differences (one-sided at the ends, where the trajectory is at rest).
+        const int ia = std::max(0, i - 1), ib = std::min(n - 1, i + 1);
+        const double ta = times[static_cast<size_t>(ia)], tb = times[static_cast<size_t>(ib)];
+        const double ti = times[static_cast<size_t>(i)];
+        v = (q[static_cast<size_t>(ib)] - q[static_cast<size_t>(ia)]) / (tb - ta);
+        if (i > 0 && i < n - 1)
+            a = 2.0 * ((q[static_cast<size_t>(ib)] - qi) / (tb - ti) - (qi - q[static_cast<size_t>(ia)]) / (ti - ta)) /
+                (tb - ta);
+        else
+            a.setZero();
+        for (int k = 0; k < model.nq; ++k)
+            if (model.velocityLimits[k] > 0)
+            {
+                const double r = std::fabs(v[k]) / model.velocityLimits[k];
+                if (r > c.maxVelocityRatio)
+                {
+                    c.maxVelocityRatio = r;
+                    c.maxVelocityJoint = model.qName(k);
+                }
+            }
+        // Inverse dynamics with the pelvis held by the stance; the world placement fixes gravity's direction.
+        robots::forwardKinematics(model, kinBase, qi, base);
+        std::vector<robots::PointMass> carried;
+        if (i <= carryUntil && ballMass > 0)
+            carried.push_back({eeLink, Eigen::Vector3d::Zero(), ballMass});
+        Eigen::Matrix<double, 6, 1> wrench;
+        robots::rnea(model, kinBase, v, a, tau, Eigen::Vector3d(0, 0, -9.81), carried, &wrench);
+        for (int k = 0; k < model.nq; ++k)
+            if (!leg[static_cast<size_t>(k)] && model.effortLimits[k] > 0)
+            {
+                const double r = std::fabs(tau[k]) / model.effortLimits[k];
+                if (r > c.maxTorqueRatio)
+                {
+                    c.maxTorqueRatio = r;
+                    c.maxTorqueJoint = model.qName(k);
+                }
+            }
+        if (balance)
+        {
+            // The ground supplies the base wrench (the legs are rigid in a fixed stance). Moment about the
+            // world origin: n_O = n_root + p_root x f. ZMP on z = 0: x = -n_y / f_z, y = n_x / f_z.
+            const Eigen::Vector3d f = wrench.head<3>();
+            const Eigen::Vector3d nO = wrench.tail<3>() + kinBase.linkPose[0].translation.cross(f);
+            const std::vector<Point2> poly = supportPolygon(model, kinBase);
+            const Point2 zmp(-nO.y() / f.z(), nO.x() / f.z());
+            const Eigen::Vector3d com = robots::centerOfMass(model, kinBase);
+            c.zmpMinMargin = std::min(c.zmpMinMargin, signedDistance(poly, zmp));
+            c.comMinMargin = std::min(c.comMinMargin, signedDistance(poly, com.head<2>()));
+        }
+    }
+    if (!balance)
+    {
+        c.zmpMinMargin = std::numeric_limits<double>::quiet_NaN();
+        c.comMinMargin = std::numeric_limits<double>::quiet_NaN();
+    }
+    return c;
+}
+
+ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel& cm, const srm::SparseReachableMap& map,
+                    const ThrowRequest& req)
+{
+    const auto tStart = Clock::now();
+    ThrowPlan plan;
+    plan.seed = req.seed;
+
+    // ---- validate ---------------------------------------------------------------------------------------
+    const robots::Group* group = model.group(req.group);
+    if (!group)
+        throw InputError("--group: unknown planning group '" + req.group + "'");
+    const int ee = model.linkIndex(req.ee);
+    if (ee < 0)
+        throw InputError("--ee: unknown link '" + req.ee + "'");
+    if (map.info().group != req.group || map.info().ee != req.ee)
+        throw InputError("--srm: the map '" + map.path() + "' was built for group '" + map.info().group + "' and ee '" +
+                         map.info().ee + "', not '" + req.group + "' / '" + req.ee + "'");
+    if (map.info().robotHash != model.contentHash)
+        throw InputError("--srm: the map '" + map.path() + "' was built for another robot model (hash " +
+                         map.info().robotHash + ", this model " + model.contentHash + ")");
+    if (map.empty())
+        throw InfeasibleError("the map '" + map.path() + "' holds no poses");
+    if (!req.hasTarget && !(req.speed > 0 && std::isfinite(req.speed)))
+        throw InputError("--speed: give a positive release speed in m/s (or --target x,y,z)");
+    if (!std::isfinite(req.elevation) || !std::isfinite(req.azimuth))
+        throw InputError("--elevation-deg / --azimuth-deg: not finite");
+    if (std::fabs(req.elevation) >= M_PI / 2)
+        throw InputError("--elevation-deg: must lie strictly between -90 and 90 degrees");
+    if (!(req.rateHz > 0) || std::fabs(1.0 / req.rateHz - req.profile.controlPeriod) > 1e-12)
+        throw InputError("--rate / --period: the throw is sampled at the control period, which must equal 1/rate");
+    std::vector<int> groupQ;  // in map joint order
+    for (const auto& j : map.info().joints)
+    {
+        const int k = model.qIndex(j.name);
+        if (k < 0)
+            throw InputError("--srm: map joint '" + j.name + "' is not an actuated joint of the model");
+        groupQ.push_back(k);
+    }
+    for (int k : groupQ)
+        plan.groupJoints.push_back(model.qName(k));
+
+    plan.base = standingBase(model);
+    const Eigen::VectorXd home = model.homeConfiguration();
+    const double d = std::isnan(req.mapDistance) ? map.resolution() : req.mapDistance;
+    const double dt = req.profile.controlPeriod;
+    const Eigen::Vector3d toRoot = -plan.base.translation;  // root = world - base translation (no base rotation)
+
+    // Release direction and speed. Target mode: the release point decides both; solved per draw.
+    const double g = req.ball.gravity;
+    (void)g;
+    auto velocityFor = [&](const Eigen::Vector3d& releaseWorld, double& speed, Eigen::Vector3d& dir) {
+        if (!req.hasTarget)
+        {
+            speed = req.speed;
+            dir = releaseDirection(req.elevation, req.azimuth);
+            return true;
+        }
+        const Eigen::Vector3d delta = req.target - releaseWorld;
+        if (delta.head<2>().norm() < 0.05)
+            return false;
+        const double az = std::atan2(delta.y(), delta.x());
+        double e = req.elevation;
+        if (req.minimumSpeedElevation)
+            e = minimumSpeedElevation(releaseWorld, req.target, req.ball, &speed);
+        else
+            speed = releaseSpeedFor(releaseWorld, req.target, e, req.ball);
+        if (!std::isfinite(speed))
+            return false;
+        speed = std::max(0.0, speed - req.wristBoost);
+        dir = releaseDirection(e, az);
+        return speed > 0;
+    };
+    if (req.hasTarget)
+    {
+        // A target behind the robot (the throwing arm faces +x) is refused outright.
+        if (req.target.x() < 0.0)
+            throw InfeasibleError("the target (" + fmt(req.target.x()) + ", " + fmt(req.target.y()) + ", " +
+                                  fmt(req.target.z()) + ") is behind the robot (x < 0); turn the robot to face it");
+    }
+
+    // ---- SRM start and Jacobian-transpose tracking (eqs. 4-6) ------------------------------------------
+    const auto tSearch = Clock::now();
+    ik::TrackerOptions ikOptions = req.ik;
+    if (ikOptions.jointWeights.size() == 0)
+    {
+        // Spread the motion over the joints in proportion to their speed limits (w_k = vmax_k^2).
+        ikOptions.jointWeights.resize(static_cast<Eigen::Index>(groupQ.size()));
+        for (size_t k = 0; k < groupQ.size(); ++k)
+            ikOptions.jointWeights[static_cast<Eigen::Index>(k)] =
+                std::pow(std::max(1e-3, model.velocityLimits[groupQ[k]]), 2);
+    }
+    ik::PositionTracker tracker(model, groupQ, ee, Eigen::Vector3d::Zero(), ikOptions);
+    robots::Data kin(model), kinChain(model);
+    collision::CollisionData cd(cm);
+    srm::CounterRng rng(req.seed, 0x7401);
+    int failLine = 0, failTrack = 0, failCollision = 0, failLimits = 0, failSpeed = 0;
+    double bestRatio = std::numeric_limits<double>::infinity();
+    std::string bestReason;
+    bool accepted = false;
+    std::vector<Eigen::VectorXd> throwQ;
+    std::vector<double> throwT;
+    int releaseIndex = 0, holdStartIndex = 0, holdEndIndex = 0;
+    double ikMs = 0;
+    std::vector<Eigen::Vector3d> line;
+    const std::vector<bool> leg = legJoints(model);
+    Eigen::VectorXd v(model.nq), a(model.nq), tau(model.nq);
+    Eigen::VectorXd stepLo(static_cast<Eigen::Index>(groupQ.size())), stepHi(static_cast<Eigen::Index>(groupQ.size()));
+    for (plan.draws = 1; plan.draws <= req.maxDraws && !accepted; ++plan.draws)
+    {
+        const std::uint32_t idx = map.randomPose(rng);
+        const Eigen::Vector3d L0 = map.position(idx);  // root frame
+        // Release speed for this start (target mode: fixed point on the release point, which the speed moves).
+        double speed = 0;
+        Eigen::Vector3d u;
+        Eigen::Vector3d releaseWorld = L0 + plan.base.translation;
+        ReleaseProfileOptions po = req.profile;
+        bool ok = velocityFor(releaseWorld, speed, u);
+        std::unique_ptr<ReleaseProfile> profile;
+        for (int it = 0; ok && it < 4; ++it)
+        {
+            profile = std::make_unique<ReleaseProfile>(speed, po);
+            const Eigen::Vector3d pr = L0 - profile->at(0).position * u;
+            releaseWorld = pr + plan.base.translation;
+            double s2 = speed;
+            Eigen::Vector3d u2;
+            ok = velocityFor(releaseWorld, s2, u2);
+            if (!ok || (std::fabs(s2 - speed) < 1e-6 * speed && (u2 - u).norm() < 1e-9))
+                break;
+            speed = s2;
+            u = u2;
+        }
+        if (!ok || !profile)
+        {
+            ++failSpeed;
+            continue;
+        }
+        // Sample times on the control period with the release instant exactly on a sample.
+        const double tr = profile->releaseTime();
+        const int ir = static_cast<int>(std::ceil(tr / dt - 1e-9));
+        const int nAfter = static_cast<int>(std::ceil((profile->duration() - tr) / dt - 1e-9));
+        const Eigen::Vector3d pr = L0 - profile->at(0).position * u;
+        line.clear();
+        std::vector<double> tLine;
+        for (int i = 0; i <= ir + nAfter; ++i)
+        {
+            const double t = tr + (i - ir) * dt;
+            tLine.push_back(t);
+            line.push_back(pr + profile->at(t).position * u);
+        }
+        // Eq. 6: every point of the line within d of the map (the far end first: it fails most often).
+        bool inMap = map.withinDistance(line.back(), d);
+        for (size_t i = 0; inMap && i < line.size(); ++i)
+            inMap = map.withinDistance(line[i], d);
+        if (!inMap)
+        {
+            ++failLine;
+            continue;
+        }
+        // Eq. 5: Jacobian-transpose tracking from the stored pose.
+        const auto tIk = Clock::now();
+        Eigen::VectorXd q = home;
+        const float* stored = map.jointValues(idx);
+        for (size_t k = 0; k < groupQ.size(); ++k)
+            q[groupQ[k]] = static_cast<double>(stored[k]);
+        std::vector<Eigen::VectorXd> qs;
+        double maxErr = 0, maxHoldErr = 0;
+        bool tracked = true, free = true;
+        const double holdA = profile->holdStart() - 1e-9, holdB = profile->holdEnd() + 1e-9;
+        for (size_t i = 0; i < line.size(); ++i)
+        {
+            ik::TrackResult res;
+            if (req.velocityBounded && i > 0)
+            {
+                for (size_t c = 0; c < groupQ.size(); ++c)
+                {
+                    const double dqMax = req.velocityMargin * model.velocityLimits[groupQ[c]] * dt;
+                    stepLo[static_cast<Eigen::Index>(c)] = qs.back()[groupQ[c]] - dqMax;
+                    stepHi[static_cast<Eigen::Index>(c)] = qs.back()[groupQ[c]] + dqMax;
+                }
+                res = tracker.solveBounded(kinChain, q, line[i], stepLo, stepHi);
+            }
+            else
+                res = tracker.solve(kinChain, q, line[i]);
+            const bool inHold = tLine[i] >= holdA && tLine[i] <= holdB;
+            maxErr = std::max(maxErr, res.error);
+            if (inHold)
+                maxHoldErr = std::max(maxHoldErr, res.error);
+            if (res.error > (inHold ? req.holdTolerance : req.lineTolerance))
+            {
+                tracked = false;
+                break;
+            }
+            robots::forwardKinematics(model, kin, q);
+            if (collision::check(cm, cd, kin) != collision::Verdict::Free)
+            {
+                free = false;
+                break;
+            }
+            qs.push_back(q);
+        }
+        ikMs += msSince(tIk);
+        if (!tracked)
+        {
+            ++failTrack;
+            continue;
+        }
+        if (!free)
+        {
+            ++failCollision;
+            continue;
+        }
+        // Velocity, torque and balance along the tracked line (the exported checks recompute them all).
+        std::vector<double> tq(qs.size());
+        for (size_t i = 0; i < qs.size(); ++i)
+            tq[i] = static_cast<double>(i) * dt;
+        const PlanChecks lc = computeChecks(model, cm, tq, qs, plan.base, ee, req.carryBall ? req.ball.mass : 0.0, ir);
+        double ratio = std::max(lc.maxVelocityRatio, lc.maxTorqueRatio);
+        std::string why = lc.maxVelocityRatio >= lc.maxTorqueRatio ? "velocity of " + lc.maxVelocityJoint
+                                                                    : "torque of " + lc.maxTorqueJoint;
+        if (std::isfinite(lc.zmpMinMargin) && lc.zmpMinMargin < 0)
+        {
+            // Express a ZMP excursion as a ratio too: 1 + how far outside, relative to a 0.1 m foot half-length.
+            const double zr = 1.0 - lc.zmpMinMargin / 0.1;
+            if (zr > ratio)
+            {
+                ratio = zr;
+                why = "balance (ZMP " + fmt(-lc.zmpMinMargin * 1000, 0) + " mm outside the support polygon)";
+            }
+        }
+        if (std::getenv("THROWKIT_DEBUG_PLAN"))
+        {
+            // Per-sample peak velocity ratio (debug): shows where along the line the limit binds.
+            std::fprintf(stderr, "draw %d: ratio %.2f (%s), %zu samples, hold [%d,%d]:", plan.draws, ratio, why.c_str(),
+                         qs.size(), static_cast<int>(std::ceil((profile->holdStart() - tLine.front()) / dt)),
+                         static_cast<int>(std::floor((profile->holdEnd() - tLine.front()) / dt)));
+            for (size_t i = 1; i + 1 < qs.size(); i += 4)
+            {
+                double r = 0;
+                for (int k : groupQ)
+                    r = std::max(r, std::fabs(qs[i + 1][k] - qs[i - 1][k]) / (2 * dt) / model.velocityLimits[k]);
+                std::fprintf(stderr, " %.2f", r);
+            }
+            std::fprintf(stderr, "\n");
+        }
+        if (ratio > 1.0)
+        {
+            ++failLimits;
+            if (ratio < bestRatio)
+            {
+                bestRatio = ratio;
+                bestReason = why;
+            }
+            continue;
+        }
+        accepted = true;
+        plan.startPose = idx;
+        plan.lineLength = (line.back() - line.front()).norm();
+        plan.maxTrackingError = maxErr;
+        plan.maxHoldTrackingError = maxHoldErr;
+        plan.requestedVelocity = speed * u;
+        throwQ = qs;
+        throwT = tLine;
+        releaseIndex = ir;
+        holdStartIndex = static_cast<int>(std::ceil((profile->holdStart() - tLine.front()) / dt - 1e-9));
+        holdEndIndex = static_cast<int>(std::floor((profile->holdEnd() - tLine.front()) / dt + 1e-9));
+    }
+    --plan.draws;
+    plan.timingMs["srm_start_and_ik"] = msSince(tSearch);
+    plan.timingMs["ik"] = ikMs;
+    if (!accepted)
+    {
+        std::ostringstream why;
+        why << "no throw found in " << req.maxDraws << " draws of L_d(0) from the map: " << failLine
+            << " lines left the map (eq. 6, d = " << fmt(d) << " m), " << failTrack << " could not be tracked within "
+            << fmt(req.holdTolerance * 1000, 1) << " mm, " << failCollision << " collided, " << failLimits
+            << " exceeded a joint limit";
+        if (failSpeed)
+            why << ", " << failSpeed << " had no ballistic solution";
+        if (std::isfinite(bestRatio))
+            why << "; best found: peak " << bestReason << " at " << fmt(bestRatio, 2)
+                << " x its limit, so about " << fmt((req.hasTarget ? 0.0 : req.speed) / bestRatio, 2)
+                << " m/s would fit along that line";
+        throw InfeasibleError(why.str());
+    }
+
+    // ---- setup and return phases (OMPL), one time line ----------------------------------------------------
+    const auto tSetup = Clock::now();
+    JointLimits limits;
+    const int ng = static_cast<int>(groupQ.size());
+    limits.velocity.resize(ng);
+    limits.acceleration = Eigen::VectorXd::Constant(ng, req.setupAcceleration);
+    limits.jerk = Eigen::VectorXd::Constant(ng, req.setupJerk);
+    Eigen::VectorXd homeG(ng), firstG(ng), lastG(ng);
+    for (int k = 0; k < ng; ++k)
+    {
+        limits.velocity[k] = req.setupVelocityScale * model.velocityLimits[groupQ[static_cast<size_t>(k)]];
+        homeG[k] = home[groupQ[static_cast<size_t>(k)]];
+        firstG[k] = throwQ.front()[groupQ[static_cast<size_t>(k)]];
+        lastG[k] = throwQ.back()[groupQ[static_cast<size_t>(k)]];
+    }
+    ConnectOptions co = req.connect;
+    co.seed = req.seed;
+    const ConnectResult setup = connect(model, cm, groupQ, home, homeG, firstG, co);
+    co.seed = req.seed + 1;
+    const ConnectResult back = connect(model, cm, groupQ, home, lastG, homeG, co);
+    plan.setupWaypoints = static_cast<int>(setup.waypoints.size());
+    plan.returnWaypoints = static_cast<int>(back.waypoints.size());
+    plan.setupDirect = setup.direct;
+    plan.returnDirect = back.direct;
+    plan.timingMs["ompl"] = msSince(tSetup);
+
+    const auto tTiming = Clock::now();
+    const PathTiming setupTiming(setup.waypoints, limits), backTiming(back.waypoints, limits);
+    auto withGroup = [&](const Eigen::VectorXd& gv) {
+        Eigen::VectorXd q = home;
+        for (int k = 0; k < ng; ++k)
+            q[groupQ[static_cast<size_t>(k)]] = gv[k];
+        return q;
+    };
+    const double period = 1.0 / req.rateHz;
+    // Setup: samples 0 .. K-1 before the throw; its end (at rest) coincides with the throw's first pose.
+    const int K = static_cast<int>(std::ceil(setupTiming.duration() / period - 1e-9));
+    for (int i = 0; i < K; ++i)
+    {
+        plan.times.push_back(i * period);
+        plan.q.push_back(withGroup(setupTiming.at(i * period)));
+    }
+    plan.throwStart = K;
+    for (size_t i = 0; i < throwQ.size(); ++i)
+    {
+        plan.times.push_back((K + static_cast<int>(i)) * period);
+        plan.q.push_back(throwQ[i]);
+    }
+    plan.throwEnd = static_cast<int>(plan.q.size()) - 1;
+    const int R = static_cast<int>(std::ceil(backTiming.duration() / period - 1e-9));
+    for (int i = 1; i <= R; ++i)
+    {
+        plan.times.push_back((plan.throwEnd + i) * period);
+        plan.q.push_back(withGroup(backTiming.at(i * period)));
+    }
+    plan.holdStart = plan.throwStart + holdStartIndex;
+    plan.holdEnd = plan.throwStart + holdEndIndex;
+    plan.timingMs["timing"] = msSince(tTiming);
+
+    // ---- checks and the release, from the exported samples -------------------------------------------------
+    const auto tChecks = Clock::now();
+    const int releaseSample = plan.throwStart + releaseIndex;
+    plan.checks = computeChecks(model, cm, plan.times, plan.q, plan.base, ee, req.carryBall ? req.ball.mass : 0.0,
+                                releaseSample);
+    robots::Data d2(model);
+    robots::forwardKinematics(model, d2, plan.q[static_cast<size_t>(releaseSample)], plan.base);
+    plan.release.sample = releaseSample;
+    plan.release.time = plan.times[static_cast<size_t>(releaseSample)];
+    plan.release.position = d2.linkPose[static_cast<size_t>(ee)].translation;
+    plan.release.velocity = ballVelocity(model, plan.times, plan.q, plan.base, ee, releaseSample);
+    plan.release.speed = plan.release.velocity.norm();
+    plan.release.elevation = std::atan2(plan.release.velocity.z(), plan.release.velocity.head<2>().norm());
+    plan.release.azimuth = std::atan2(plan.release.velocity.y(), plan.release.velocity.x());
+    plan.boostedVelocity = plan.release.velocity;
+    if (req.wristBoost > 0 && plan.release.speed > 0)
+        plan.boostedVelocity += req.wristBoost * plan.release.velocity.normalized();
+    for (size_t i = 0; i < plan.q.size(); ++i)
+        plan.ballSpeed.push_back(
+            ballVelocity(model, plan.times, plan.q, plan.base, ee, static_cast<int>(i)).norm());
+    // Flight from the exported release state, down to the target height (or the ground).
+    const double targetZ = req.hasTarget ? req.target.z() : 0.0;
+    plan.flight = fly(plan.release.position, plan.boostedVelocity, targetZ, req.ball);
+    {
+        // The plate: kPlateDistance along the throw's azimuth (or at the target). The ball crosses it when its
+        // path reaches that horizontal distance above the ground, within the plate's half-width.
+        const Eigen::Vector2d dir2 = plan.boostedVelocity.head<2>().normalized();
+        const Eigen::Vector2d plate = req.hasTarget ? Eigen::Vector2d(req.target.head<2>())
+                                                    : Eigen::Vector2d(plan.release.position.head<2>() + kPlateDistance * dir2);
+        plan.plateDistance = (plate - plan.release.position.head<2>()).norm();
+        const Flight toGround = fly(plan.release.position, plan.boostedVelocity, 0.0, req.ball);
+        const Eigen::Vector2d path = toGround.landing.head<2>() - plan.release.position.head<2>();
+        const Eigen::Vector2d toPlate = plate - plan.release.position.head<2>();
+        const double along = toPlate.dot(path.normalized());
+        const double lateral = std::fabs(toPlate.x() * path.normalized().y() - toPlate.y() * path.normalized().x());
+        plan.crossesPlate = toGround.reached && path.norm() >= along && lateral <= kPlateHalfWidth;
+    }
+    plan.timingMs["checks"] = msSince(tChecks);
+    plan.timingMs["total"] = msSince(tStart);
+    return plan;
+}
+
+}  // namespace throwkit::planners
