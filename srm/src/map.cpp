@@ -103,6 +103,108 @@ struct SparseReachableMap::Impl
         }
     }
 
+    /// Exact nearest search: rings r = 0, 1, ... of cells at Chebyshev distance r from x's cell. A point in
+    /// ring r is at least (r - 1) d + margin away (margin: x to its own cell's nearest face), so the search
+    /// stops once the best is closer than that. Within a ring the candidate cells (box distance < best) are
+    /// gathered first and their points prefetched, so the cache misses overlap. With stopBelow2 > 0 it returns
+    /// as soon as a point closer than sqrt(stopBelow2) is found.
+    void search(const double x[3], double& best2, std::uint32_t& best, double stopBelow2) const
+    {
+        std::int64_t c[3];
+        double margin = d;
+        for (int a = 0; a < 3; ++a)
+        {
+            c[a] = cellCoord(x[a]);
+            const double f = x[a] - static_cast<double>(c[a]) * d;
+            margin = std::min(margin, std::min(f, d - f));
+        }
+        margin = std::max(margin, 0.0);
+        std::int64_t r0 = 0, rmax = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+            r0 = std::max(r0, std::max(cellLo[a] - c[a], c[a] - cellHi[a]));
+            rmax = std::max(rmax, std::max(c[a] - cellLo[a], cellHi[a] - c[a]));
+        }
+        constexpr int kBatch = 32;
+        CellSpan batch[kBatch];
+        double batchD2[kBatch];
+        int nb = 0;
+        auto flush = [&]() {
+            for (int k = 0; k < nb; ++k)
+                __builtin_prefetch(view.positions + 3 * static_cast<std::size_t>(batch[k].first));
+            for (int k = 0; k < nb; ++k)
+                if (batchD2[k] < best2)
+                {
+                    scanCell(batch[k], x, best2, best);
+                    if (best2 < stopBelow2)
+                        break;
+                }
+            nb = 0;
+        };
+        const double cells = static_cast<double>(view.layout.cells);
+        for (std::int64_t r = r0; r <= rmax; ++r)
+        {
+            if (r > 0)
+            {
+                const double bound = static_cast<double>(r - 1) * d + margin;
+                if (bound * bound >= best2)
+                    return;
+            }
+            std::int64_t lo[3], hi[3];
+            double volume = 1.0;
+            for (int a = 0; a < 3; ++a)
+            {
+                lo[a] = std::max(c[a] - r, cellLo[a]);
+                hi[a] = std::min(c[a] + r, cellHi[a]);
+                volume *= static_cast<double>(hi[a] - lo[a] + 1);
+            }
+            if (volume > 4.0 * cells)
+            {
+                // The ring is bigger than the map: scan every cell instead (exact as well).
+                for (std::uint64_t k = 0; k < view.layout.cells; ++k)
+                {
+                    std::int64_t cc[3];
+                    detail::unpackCell(view.cells[k].key, cc);
+                    if (boxDistance2(x, cc[0], cc[1], cc[2]) < best2)
+                    {
+                        scanCell({view.cells[k].first, view.cells[k].count}, x, best2, best);
+                        if (best2 < stopBelow2)
+                            return;
+                    }
+                }
+                return;
+            }
+            for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix)
+                for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy)
+                {
+                    const bool side = r == 0 || std::abs(ix - c[0]) == r || std::abs(iy - c[1]) == r;
+                    const std::int64_t step = side ? 1 : 2 * r;
+                    for (std::int64_t iz = side ? lo[2] : c[2] - r; iz <= hi[2]; iz += step)
+                    {
+                        if (iz < lo[2])
+                            continue;
+                        const double bd = boxDistance2(x, ix, iy, iz);
+                        if (bd >= best2)
+                            continue;
+                        const CellSpan span = find(ix, iy, iz);
+                        if (span.count == 0)
+                            continue;
+                        batch[nb] = span;
+                        batchD2[nb] = bd;
+                        if (++nb == kBatch)
+                        {
+                            flush();
+                            if (best2 < stopBelow2)
+                                return;
+                        }
+                    }
+                }
+            flush();
+            if (best2 < stopBelow2)
+                return;
+        }
+    }
+
     void setup()
     {
         mask = view.layout.slots - 1;
@@ -291,75 +393,12 @@ bool SparseReachableMap::cellPoses(const Eigen::Vector3i& c, std::uint32_t& firs
 
 bool SparseReachableMap::nearest(const Eigen::Vector3d& xv, Neighbor& out, double maxDistance) const
 {
-    const Impl& I = *impl_;
-    if (I.view.layout.poses == 0 || !(maxDistance >= 0.0) || !xv.allFinite())
+    if (impl_->view.layout.poses == 0 || !(maxDistance >= 0.0) || !xv.allFinite())
         return false;
     const double x[3] = {xv.x(), xv.y(), xv.z()};
-    std::int64_t c[3];
-    double margin = I.d;  // distance from x to the nearest face of its own cell
-    for (int a = 0; a < 3; ++a)
-    {
-        c[a] = I.cellCoord(x[a]);
-        const double f = x[a] - static_cast<double>(c[a]) * I.d;
-        margin = std::min(margin, std::min(f, I.d - f));
-    }
-    margin = std::max(margin, 0.0);
     double best2 = std::isfinite(maxDistance) ? maxDistance * maxDistance : std::numeric_limits<double>::infinity();
     std::uint32_t best = detail::kEmptySlot;
-    // Rings r = 0, 1, ...: the cells at Chebyshev distance r from c. A point in ring r is at least
-    // (r - 1) d + margin away, so the search stops once the best is closer than that.
-    std::int64_t r0 = 0, rmax = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-        r0 = std::max(r0, std::max(I.cellLo[a] - c[a], c[a] - I.cellHi[a]));
-        rmax = std::max(rmax, std::max(c[a] - I.cellLo[a], I.cellHi[a] - c[a]));
-    }
-    const double cells = static_cast<double>(I.view.layout.cells);
-    for (std::int64_t r = r0; r <= rmax; ++r)
-    {
-        if (r > 0)
-        {
-            const double bound = static_cast<double>(r - 1) * I.d + margin;
-            if (bound * bound >= best2)
-                break;
-        }
-        std::int64_t lo[3], hi[3];
-        double volume = 1.0;
-        for (int a = 0; a < 3; ++a)
-        {
-            lo[a] = std::max(c[a] - r, I.cellLo[a]);
-            hi[a] = std::min(c[a] + r, I.cellHi[a]);
-            volume *= static_cast<double>(hi[a] - lo[a] + 1);
-        }
-        if (volume > 4.0 * cells)
-        {
-            // The ring is bigger than the map: scan every cell instead (exact as well).
-            for (std::uint64_t k = 0; k < I.view.layout.cells; ++k)
-            {
-                std::int64_t cc[3];
-                detail::unpackCell(I.view.cells[k].key, cc);
-                if (I.boxDistance2(x, cc[0], cc[1], cc[2]) < best2)
-                    I.scanCell({I.view.cells[k].first, I.view.cells[k].count}, x, best2, best);
-            }
-            break;
-        }
-        for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix)
-            for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy)
-            {
-                const bool side = std::abs(ix - c[0]) == r || std::abs(iy - c[1]) == r;
-                const std::int64_t step = side ? 1 : 2 * r;
-                for (std::int64_t iz = side ? lo[2] : c[2] - r; iz <= hi[2]; iz += std::max<std::int64_t>(step, 1))
-                {
-                    if (iz < lo[2])
-                        continue;
-                    if (I.boxDistance2(x, ix, iy, iz) >= best2)
-                        continue;
-                    const CellSpan span = I.find(ix, iy, iz);
-                    if (span.count > 0)
-                        I.scanCell(span, x, best2, best);
-                }
-            }
-    }
+    impl_->search(x, best2, best, -1.0);
     if (best == detail::kEmptySlot)
         return false;
     out.pose = best;
@@ -367,10 +406,16 @@ bool SparseReachableMap::nearest(const Eigen::Vector3d& xv, Neighbor& out, doubl
     return true;
 }
 
-bool SparseReachableMap::withinDistance(const Eigen::Vector3d& x, double d) const
+bool SparseReachableMap::withinDistance(const Eigen::Vector3d& xv, double d) const
 {
-    Neighbor n;
-    return nearest(x, n, d) && n.distance < d;
+    if (impl_->view.layout.poses == 0 || !(d > 0.0) || !xv.allFinite())
+        return false;
+    const double x[3] = {xv.x(), xv.y(), xv.z()};
+    double best2 = d * d;
+    std::uint32_t best = detail::kEmptySlot;
+    // Stops at the first stored point closer than d (eq. 6 needs existence, not the nearest).
+    impl_->search(x, best2, best, d * d);
+    return best != detail::kEmptySlot && best2 < d * d;
 }
 
 void SparseReachableMap::withinRadius(const Eigen::Vector3d& xv, double radius, std::vector<Neighbor>& out) const
