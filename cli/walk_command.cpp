@@ -530,6 +530,7 @@ void runWalk(const WalkOptions& o, const CLI::App& sub)
     {
         phases.push_back({{"phase", tw::toString(p.phase)}, {"begin", p.begin}, {"end", p.end}});
     }
+    const std::vector<int> overlaps = tw::overlappingLandings(f, pattern.foot());
     double maxSpeed = 0.0;
     for (const tw::WalkingSample& s : ref.samples)
     {
@@ -550,6 +551,7 @@ void runWalk(const WalkOptions& o, const CLI::App& sub)
         {"zmp_min_margin", margin},
         {"zmp_min_margin_time", marginTime},
         {"zmp_inside_support_polygon", margin > 0.0},
+        {"sole_overlaps", overlaps},
         {"max_com_speed", maxSpeed},
         {"final_com", {last.com.x(), last.com.y(), last.com.z()}},
         {"final_com_speed", last.comVelocity.norm()},
@@ -575,6 +577,12 @@ void runWalk(const WalkOptions& o, const CLI::App& sub)
                               {"tolerance", 0.02},
                               {"closed", positionError <= 0.02 && headingError <= 1e-9}};
         }
+    }
+    if (!overlaps.empty())
+    {
+        std::cerr << "warning: " << overlaps.size() << " landing(s) put a sole over the supporting sole (first: steps["
+                  << overlaps.front() << "]); the 3D-LIPM treats the feet as points -- widen --foot-spacing or "
+                  << "turn less per step for a real robot\n";
     }
     if (o.json)
     {

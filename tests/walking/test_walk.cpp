@@ -102,6 +102,26 @@ TEST(WalkingPattern, SupportPolygonDetectsAZmpOutside)
     EXPECT_GT(tw::signedDistance(hull, {0.075, 0.06}), 0.0);
 }
 
+TEST(SupportPolygon, SoleOverlap)
+{
+    const tw::FootGeometry foot;  // 0.21 x 0.10
+    const tw::SupportPolygon a = tw::footPolygon({0.0, 0.0}, 0.0, foot);
+    EXPECT_TRUE(tw::polygonsIntersect(a, tw::footPolygon({0.0, 0.09}, 0.0, foot)));
+    EXPECT_FALSE(tw::polygonsIntersect(a, tw::footPolygon({0.0, 0.11}, 0.0, foot)));
+    EXPECT_FALSE(tw::polygonsIntersect(a, tw::footPolygon({0.22, 0.0}, 0.0, foot)));
+    EXPECT_TRUE(tw::polygonsIntersect(a, tw::footPolygon({0.15, 0.09}, 0.5, foot)));  // rotated heel reaches in
+    // Straight walk with 0.12 m spacing: no collision; Kajita's circle (18 deg per step): every inner landing's
+    // heel reaches the outer sole (0.105 sin 18 deg = 3.2 cm > the 2 cm gap).
+    EXPECT_TRUE(tw::overlappingLandings(tw::makeStraightPlan(6, 0.15, 0.12), foot).empty());
+    const std::vector<int> hits = tw::overlappingLandings(tw::makeTurningPlan(20, 0.15, 0.12, kPi / 10.0), foot);
+    EXPECT_EQ(hits.size(), 10u);
+    for (int k : hits)
+    {
+        EXPECT_EQ(k % 2, 0);  // the left (inner) landings
+    }
+    EXPECT_TRUE(tw::overlappingLandings(tw::makeTurningPlan(20, 0.15, 0.18, kPi / 10.0), foot).empty());
+}
+
 TEST(WalkingPattern, CoMIsContinuousAndStartsAndEndsAtRest)
 {
     for (const NamedPattern& p : allPatterns())
@@ -309,6 +329,18 @@ TEST(ThrowingStep, LeftFootTenCentimetresForward)
     const tw::WalkingSample mid = p.evaluate(0.5 * (p.phases()[1].begin + p.phases()[1].end));
     EXPECT_NEAR(mid.zmp.x(), plan.stanceRight.x, 1e-12);
     EXPECT_NEAR(mid.zmp.y(), plan.stanceRight.y, 1e-12);
+}
+
+TEST(ThrowingStep, GeneratorKeepsTheFootholdWhateverTheMode)
+{
+    tw::LipmWalkOptions o;  // FootholdMode::Law by default: generateThrowingStep still keeps the foothold
+    const tw::WalkingPattern p = tw::generateThrowingStep(o, 0.12);
+    EXPECT_NEAR(p.footholds().steps.at(0).x, 0.10, 1e-15);
+    EXPECT_NEAR(p.footholds().steps.at(0).y, 0.06, 1e-15);
+    const tw::WalkingPattern r = tw::generateThrowingStep(o, 0.177, 0.12, tw::Side::Right);  // Hubo hip spacing
+    EXPECT_EQ(r.footholds().steps.at(0).side, tw::Side::Right);
+    EXPECT_NEAR(r.footholds().steps.at(0).x, 0.12, 1e-15);
+    EXPECT_NEAR(r.footholds().steps.at(0).y, -0.0885, 1e-15);
 }
 
 TEST(FixedFootholds, SingleSupportFollowsTheLipmOnTheFoot)

@@ -303,6 +303,14 @@ WalkingPattern LipmWalkGenerator::generate(const FootstepPlan& plan) const
     return pattern;
 }
 
+WalkingPattern generateThrowingStep(const LipmWalkOptions& options, double footSeparation, double forward,
+                                    Side side)
+{
+    LipmWalkOptions o = options;
+    o.footholds = FootholdMode::Plan;
+    return LipmWalkGenerator(o).generate(makeThrowingStepPlan(footSeparation, forward, side));
+}
+
 void checkReach(const WalkingPattern& pattern, const LegGeometry& leg, double minFootSeparation)
 {
     const FootstepPlan& f = pattern.footholds();

@@ -113,4 +113,54 @@ double signedDistance(const SupportPolygon& polygon, const Eigen::Vector2d& poin
     return inside ? edgeDistance : -segmentDistance;
 }
 
+bool polygonsIntersect(const SupportPolygon& a, const SupportPolygon& b)
+{
+    const SupportPolygon* polygons[2] = {&a, &b};
+    for (const SupportPolygon* p : polygons)
+    {
+        for (int i = 0; i < p->size; ++i)
+        {
+            const Eigen::Vector2d edge = p->vertices[(i + 1) % p->size] - p->vertices[i];
+            const Eigen::Vector2d normal(-edge.y(), edge.x());
+            double minA = std::numeric_limits<double>::infinity();
+            double maxA = -minA;
+            double minB = minA;
+            double maxB = -minA;
+            for (int k = 0; k < a.size; ++k)
+            {
+                const double d = normal.dot(a.vertices[k]);
+                minA = std::min(minA, d);
+                maxA = std::max(maxA, d);
+            }
+            for (int k = 0; k < b.size; ++k)
+            {
+                const double d = normal.dot(b.vertices[k]);
+                minB = std::min(minB, d);
+                maxB = std::max(maxB, d);
+            }
+            if (maxA < minB || maxB < minA)
+            {
+                return false;  // a separating axis
+            }
+        }
+    }
+    return a.size > 0 && b.size > 0;
+}
+
+std::vector<int> overlappingLandings(const FootstepPlan& footholds, const FootGeometry& foot)
+{
+    std::vector<int> out;
+    for (std::size_t k = 0; k < footholds.steps.size(); ++k)
+    {
+        const Footstep& landing = footholds.steps[k];
+        const Footstep& support = footholds.support(k);
+        if (polygonsIntersect(footPolygon(landing.position(), landing.yaw, foot),
+                              footPolygon(support.position(), support.yaw, foot)))
+        {
+            out.push_back(static_cast<int>(k));
+        }
+    }
+    return out;
+}
+
 }  // namespace throwkit::walking

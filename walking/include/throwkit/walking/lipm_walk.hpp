@@ -99,6 +99,14 @@ private:
     FootPlacementLaw law_;
 };
 
+/// The throwing step of the 2012 first pitch as a walking pattern, with the foothold kept exactly
+/// (FootholdMode::Plan whatever options.footholds says): feet at (0, +-w/2), weight shift, single support on the
+/// other foot while `side` steps `forward` metres, then rest between the feet.
+/// \param[in] options generator options. \param[in] footSeparation w [m]. \param[in] forward [m] (0.10, seed 002
+/// Fig. 12). \param[in] side the stepping foot (the left, for a right-handed throw).
+WalkingPattern generateThrowingStep(const LipmWalkOptions& options, double footSeparation, double forward = 0.10,
+                                    Side side = Side::Left);
+
 /// Check that every foot in contact stays within the leg's reach and that landings do not cross the feet.
 /// \throws WalkingInputError naming `steps[k]`.
 void checkReach(const WalkingPattern& pattern, const LegGeometry& leg, double minFootSeparation);
