@@ -196,6 +196,10 @@ ContactPhase WalkingPattern::phaseAt(double t) const
 WalkingSample WalkingPattern::evaluate(double t) const
 {
     WalkingSample out;
+    if (!com_)
+    {
+        return out;  // an empty pattern
+    }
     const double duration = this->duration();
     t = std::clamp(t, 0.0, duration);
     out.t = t;
