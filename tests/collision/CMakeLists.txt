@@ -1,0 +1,19 @@
+# Collision checker: closed forms, fast path == plain FCL on random poses, padding, ground, meshes.
+throwkit_add_test(test_collision
+  SOURCES test_checker.cpp test_acm.cpp
+  LIBS throwkit::collision Threads::Threads)
+
+# The shipped Hubo KHR-4 and the UR5 from ../shared/models (label external: skipped when the folder is absent).
+throwkit_add_test(test_collision_models
+  SOURCES test_models.cpp
+  LIBS throwkit::collision
+  LABELS external)
+
+throwkit_add_test(test_cli_collision SOURCES test_cli_collision.cpp LIBS throwkit::robots nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_collision throwkit_cli)
+
+# The regression suite of named Hubo poses (docs/interfaces.md, collision case file).
+if(TARGET throwkit_cli AND EXISTS ${PROJECT_SOURCE_DIR}/tests/data/collision_cases.json)
+  add_test(NAME collision_regress
+    COMMAND $<TARGET_FILE:throwkit_cli> collision regress ${PROJECT_SOURCE_DIR}/tests/data/collision_cases.json)
+endif()
