@@ -7,6 +7,7 @@
 //                                           and collision check (checked), and kept poses
 //   BuildRightArmWaistCheckEvery/throwkit   the same with every sample collision-checked (the raw per-sample cost)
 //   Load10M/throwkit                        mmap + verify (checksum, index) of a 10-million-sample map; bytes
+//   Load10MRead/throwkit                    the same read into huge-page memory (LoadMode::Read)
 //   Nearest/throwkit                        exact nearest stored pose to points drawn near the map's points
 //   NearestUniform/throwkit                 ... to points uniform in the map's bounding box
 //   WithinDistance/throwkit                 the eq. 6 test min |x - SRM| < d with d = the resolution
@@ -86,18 +87,28 @@ void BuildRightArmWaistCheckEvery(benchmark::State& state)
     build(state, true);
 }
 
-void Load10M(benchmark::State& state)
+void load10M(benchmark::State& state, srm::LoadMode mode)
 {
     std::string path;
     const auto& ref = map10M(&path);
     for (auto _ : state)
     {
-        auto m = srm::SparseReachableMap::load(path);
+        auto m = srm::SparseReachableMap::load(path, {}, mode);
         benchmark::DoNotOptimize(m.numPoses());
     }
     state.counters["bytes"] = static_cast<double>(ref.fileSize());
     state.counters["poses"] = static_cast<double>(ref.numPoses());
     state.counters["cells"] = static_cast<double>(ref.numCells());
+}
+
+void Load10M(benchmark::State& state)
+{
+    load10M(state, srm::LoadMode::Map);
+}
+
+void Load10MRead(benchmark::State& state)
+{
+    load10M(state, srm::LoadMode::Read);
 }
 
 std::vector<Eigen::Vector3d> queryPoints(bool nearPoints)
@@ -167,6 +178,7 @@ BENCHMARK(BuildRightArmWaist)->Name("BuildRightArmWaist/throwkit")->Arg(1000000)
 BENCHMARK(BuildRightArmWaistCheckEvery)->Name("BuildRightArmWaistCheckEvery/throwkit")->Arg(200000)
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Load10M)->Name("Load10M/throwkit")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Load10MRead)->Name("Load10MRead/throwkit")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(Nearest)->Name("Nearest/throwkit")->Unit(benchmark::kNanosecond);
 BENCHMARK(NearestUniform)->Name("NearestUniform/throwkit")->Unit(benchmark::kNanosecond);
 BENCHMARK(WithinDistance)->Name("WithinDistance/throwkit")->Unit(benchmark::kNanosecond);

@@ -32,7 +32,7 @@ struct SparseReachableMap::Impl
 {
     std::vector<unsigned char> owned;
     void* mapped = nullptr;
-    std::size_t size = 0;
+    std::size_t size = 0, mappedBytes = 0;
     std::string path;
     detail::View view;
     std::uint64_t mask = 0;
@@ -46,7 +46,7 @@ struct SparseReachableMap::Impl
     ~Impl()
     {
         if (mapped != nullptr)
-            ::munmap(mapped, size);
+            ::munmap(mapped, mappedBytes);
     }
 
     CellSpan find(std::int64_t ix, std::int64_t iy, std::int64_t iz) const
@@ -281,7 +281,7 @@ SparseReachableMap::~SparseReachableMap() = default;
 SparseReachableMap::SparseReachableMap(SparseReachableMap&&) noexcept = default;
 SparseReachableMap& SparseReachableMap::operator=(SparseReachableMap&&) noexcept = default;
 
-SparseReachableMap SparseReachableMap::load(const std::string& path, const LoadExpectations& expect)
+SparseReachableMap SparseReachableMap::load(const std::string& path, const LoadExpectations& expect, LoadMode mode)
 {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
@@ -297,8 +297,38 @@ SparseReachableMap SparseReachableMap::load(const std::string& path, const LoadE
     I.path = path;
     I.size = static_cast<std::size_t>(st.st_size);
     const unsigned char* data = nullptr;
-    if (I.size > 0)
+    if (I.size > 0 && mode == LoadMode::Read)
     {
+        constexpr std::size_t huge = std::size_t(2) << 20;
+        I.mappedBytes = (I.size + huge - 1) & ~(huge - 1);
+        void* p = ::mmap(nullptr, I.mappedBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (p == MAP_FAILED)
+        {
+            ::close(fd);
+            throw InputError("cannot load SRM file '" + path + "': out of memory");
+        }
+        I.mapped = p;
+        ::madvise(p, I.mappedBytes, MADV_HUGEPAGE);
+        std::size_t done = 0;
+        while (done < I.size)
+        {
+            const ssize_t r = ::pread(fd, static_cast<char*>(p) + done, I.size - done, static_cast<off_t>(done));
+            if (r < 0 && errno == EINTR)
+                continue;
+            if (r <= 0)
+            {
+                const std::string why = r < 0 ? std::strerror(errno) : "the file shrank while reading";
+                ::close(fd);
+                throw InputError("cannot read SRM file '" + path + "': " + why);
+            }
+            done += static_cast<std::size_t>(r);
+        }
+        ::mprotect(p, I.mappedBytes, PROT_READ);
+        data = static_cast<const unsigned char*>(p);
+    }
+    else if (I.size > 0)
+    {
+        I.mappedBytes = I.size;
         void* p = ::mmap(nullptr, I.size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
         if (p == MAP_FAILED)
         {

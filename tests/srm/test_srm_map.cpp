@@ -600,3 +600,27 @@ TEST(SrmBuild, FixedJointsStayFixed)
     for (std::uint32_t i = 0; i < straight.numPoses(); ++i)
         ASSERT_NEAR(std::hypot(straight.position(i).x(), straight.position(i).y()), 0.8, 1e-6);
 }
+
+TEST(SrmFile, LoadModesAgree)
+{
+    const robots::Model m = test::planarArm();
+    const std::string dir = tempDir("modes");
+    srm::SrmBuilder(m, armOptions(20000)).build(dir + "/m.srm");
+    const auto a = srm::SparseReachableMap::load(dir + "/m.srm", {}, srm::LoadMode::Map);
+    const auto b = srm::SparseReachableMap::load(dir + "/m.srm", {}, srm::LoadMode::Read);
+    ASSERT_EQ(a.numPoses(), b.numPoses());
+    EXPECT_EQ(a.info().json, b.info().json);
+    EXPECT_EQ(a.fileSize(), b.fileSize());
+    srm::Neighbor na, nb;
+    ASSERT_TRUE(a.nearest(Eigen::Vector3d(0.3, 0.3, 1.0), na));
+    ASSERT_TRUE(b.nearest(Eigen::Vector3d(0.3, 0.3, 1.0), nb));
+    EXPECT_EQ(na.pose, nb.pose);
+    // A damaged file is refused in both modes.
+    {
+        std::fstream f(dir + "/m.srm", std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(5000);
+        f.put('\x7f');
+    }
+    EXPECT_THROW(srm::SparseReachableMap::load(dir + "/m.srm", {}, srm::LoadMode::Map), InputError);
+    EXPECT_THROW(srm::SparseReachableMap::load(dir + "/m.srm", {}, srm::LoadMode::Read), InputError);
+}

@@ -1,19 +1,24 @@
 // throwkit::srm -- building sparse reachable maps by joint-space sampling (Lofaro et al., IROS 2012, sect. III-C:
 // "random sampling in joint space and forward kinematics", self-colliding poses dropped), merging shards.
 //
-// Decisions (see also docs in the final report of issue 4):
+// Decisions (issue 4):
 // - Sample i's joints are SplitMix64 words 1..n of streamSeed(seed, i) (hash.hpp), mapped uniformly into the
 //   group's limits [lower, upper] (continuous joints: [-pi, pi]) and rounded to float, the stored precision, so
 //   the stored joints are exactly the ones that were checked. Other joints stay at BuildOptions::fixedJoints
 //   (default: the SRDF `home` state).
 // - Keep rule: each cell (edge d) keeps the K collision-free samples with the LOWEST SAMPLE INDICES. It does not
-//   depend on thread order, a shard keeps a superset of its slice's share, and a map built with more samples
-//   extends the smaller one (the kept poses of every cell that was not full stay).
+//   depend on thread order, a shard keeps a superset of its slice's share, and the map of the first N samples
+//   is a subset of the map of N' > N samples with the same seed (so bigger builds only add poses).
 // - Consequence used for speed: a sample whose cell already holds K free samples of lower index (in the same
 //   worker) can never be kept, so after the cheap chain FK it skips the full FK and the collision check. The
 //   map is unchanged by this; the per-cause rejection counts then cover the checked samples only (and depend on
 //   the thread count). BuildOptions::checkEverySample turns the skip off for exact counts.
-// - Positions are the chain FK of the ee link with the root link at the origin (MapInfo::frame).
+// - Positions are the chain FK of the ee link with the root link at the origin (MapInfo::frame); the full FK
+//   (every link) feeds the collision check.
+// - Defaults d = 2 cm, K = 8 (below). Poses are stored as float32 (positions within 1e-7 m of the FK of the
+//   stored joints), 36 + 4n bytes each; the default Hubo right_arm_waist map of 10^6 samples is ~32 MB.
+// - Per-thread robots::Data and collision::CollisionData; the sampling loop allocates nothing per sample (the
+//   per-worker cell table and pose log grow by doubling / in 16k-pose blocks).
 #pragma once
 
 #include <throwkit/srm/map.hpp>
@@ -79,8 +84,9 @@ struct BuildStats
 void shardRange(std::uint64_t samples, std::uint32_t shardIndex, std::uint32_t shardCount, std::uint64_t& begin,
                 std::uint64_t& end);
 
-/// Builds SRM files. Construction validates the options against the model and sets up collision checking;
-/// build() samples and writes.
+/// Builds SRM files: the sparse reachable map of Lofaro et al. (IROS 2012, sect. III-C), from which the throw
+/// planner draws L_d(0) (eq. 4) and against which it tests every later release point (eq. 6). Construction
+/// validates the options against the model and sets up collision checking; build() samples and writes.
 class SrmBuilder
 {
 public:

@@ -91,6 +91,14 @@ struct LoadExpectations
     static LoadExpectations forModel(const robots::Model& model, const std::string& group, const std::string& ee = "");
 };
 
+/// How load() brings a file into memory. Both verify the whole file (checksum, index) before returning.
+enum class LoadMode : std::uint8_t
+{
+    Map,   ///< mmap the file read-only (zero-copy; processes share the page cache). The default.
+    Read,  ///< read it into private memory advised for transparent huge pages (on VMs where 4 KiB page walks
+           ///< are expensive this verifies about twice as fast; immune to the file being truncated later)
+};
+
 /// Occupancy statistics of a map.
 struct Occupancy
 {
@@ -127,7 +135,8 @@ public:
     /// Memory-map and verify an SRM file.
     /// \throws InputError naming the file and the cause: missing/unreadable, bad magic, unknown version,
     ///         truncated or damaged (size), bad checksum, malformed header, or a mismatch with `expect`.
-    static SparseReachableMap load(const std::string& path, const LoadExpectations& expect = {});
+    static SparseReachableMap load(const std::string& path, const LoadExpectations& expect = {},
+                                   LoadMode mode = LoadMode::Map);
     /// Verify and adopt an in-memory copy of a file (`label` names it in messages).
     static SparseReachableMap fromBytes(std::vector<unsigned char> bytes, const std::string& label = "<memory>",
                                         const LoadExpectations& expect = {});
