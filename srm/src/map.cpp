@@ -42,6 +42,11 @@ struct SparseReachableMap::Impl
     /// cell and its z-neighbours are one cache line instead of random hash probes; empty = use the hash table.
     std::vector<CellSpan> grid;
     std::int64_t strideX = 0, strideY = 0;
+    /// Coarse level over the dense grid: blocks of kBlock^3 cells, each with its count of occupied cells, so
+    /// a query far from the map skips empty space a block at a time.
+    static constexpr std::int64_t kBlock = 4;
+    std::vector<std::uint32_t> blocks;
+    std::int64_t blockN[3] = {0, 0, 0};
 
     ~Impl()
     {
@@ -150,6 +155,11 @@ struct SparseReachableMap::Impl
                 if (bound * bound >= best2)
                     return;
             }
+            if (r > 2 && !blocks.empty())
+            {
+                searchBlocks(x, best2, best, stopBelow2);
+                return;
+            }
             std::int64_t lo[3], hi[3];
             double volume = 1.0;
             for (int a = 0; a < 3; ++a)
@@ -205,6 +215,84 @@ struct SparseReachableMap::Impl
         }
     }
 
+    /// The block level of search() (exact as well): block rings R = 0, 1, ... around x's block (in block
+    /// coordinates relative to the map's cell box); a block is searched when it holds cells and its box is
+    /// closer than the best; its cells are then pruned one by one as in search().
+    void searchBlocks(const double x[3], double& best2, std::uint32_t& best, double stopBelow2) const
+    {
+        const double bd = static_cast<double>(kBlock) * d;
+        std::int64_t b[3];
+        double margin = bd;
+        double origin[3];
+        for (int a = 0; a < 3; ++a)
+        {
+            origin[a] = static_cast<double>(cellLo[a]) * d;
+            const double f = std::floor((x[a] - origin[a]) / bd);
+            b[a] = static_cast<std::int64_t>(std::clamp(f, -4.0e15, 4.0e15));
+            const double off = x[a] - origin[a] - static_cast<double>(b[a]) * bd;
+            margin = std::min(margin, std::min(off, bd - off));
+        }
+        margin = std::max(margin, 0.0);
+        std::int64_t rmax = 0;
+        for (int a = 0; a < 3; ++a)
+            rmax = std::max(rmax, std::max(b[a], blockN[a] - 1 - b[a]));
+        for (std::int64_t R = 0; R <= rmax; ++R)
+        {
+            if (R > 0)
+            {
+                const double bound = static_cast<double>(R - 1) * bd + margin;
+                if (bound * bound >= best2)
+                    return;
+            }
+            std::int64_t lo[3], hi[3];
+            for (int a = 0; a < 3; ++a)
+            {
+                lo[a] = std::max<std::int64_t>(b[a] - R, 0);
+                hi[a] = std::min<std::int64_t>(b[a] + R, blockN[a] - 1);
+            }
+            for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+                for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+                {
+                    const bool side = R == 0 || std::abs(i - b[0]) == R || std::abs(j - b[1]) == R;
+                    const std::int64_t step = side ? 1 : 2 * R;
+                    for (std::int64_t k = side ? lo[2] : b[2] - R; k <= hi[2]; k += step)
+                    {
+                        if (k < lo[2])
+                            continue;
+                        if (blocks[static_cast<std::size_t>((i * blockN[1] + j) * blockN[2] + k)] == 0)
+                            continue;
+                        // Box distance of the block.
+                        const std::int64_t blk[3] = {i, j, k};
+                        double s2 = 0.0;
+                        for (int a = 0; a < 3; ++a)
+                        {
+                            const double l = origin[a] + static_cast<double>(blk[a]) * bd, h = l + bd;
+                            const double e = x[a] < l ? l - x[a] : (x[a] > h ? x[a] - h : 0.0);
+                            s2 += e * e;
+                        }
+                        if (s2 >= best2)
+                            continue;
+                        for (std::int64_t ci = 0; ci < kBlock; ++ci)
+                            for (std::int64_t cj = 0; cj < kBlock; ++cj)
+                                for (std::int64_t ck = 0; ck < kBlock; ++ck)
+                                {
+                                    const std::int64_t ix = cellLo[0] + i * kBlock + ci,
+                                                       iy = cellLo[1] + j * kBlock + cj,
+                                                       iz = cellLo[2] + k * kBlock + ck;
+                                    if (boxDistance2(x, ix, iy, iz) >= best2)
+                                        continue;
+                                    const CellSpan span = find(ix, iy, iz);
+                                    if (span.count == 0)
+                                        continue;
+                                    scanCell(span, x, best2, best);
+                                    if (best2 < stopBelow2)
+                                        return;
+                                }
+                    }
+                }
+        }
+    }
+
     void setup()
     {
         mask = view.layout.slots - 1;
@@ -237,6 +325,17 @@ struct SparseReachableMap::Impl
                 detail::unpackCell(view.cells[c].key, cc);
                 grid[static_cast<std::size_t>((cc[0] - cellLo[0]) * strideX + (cc[1] - cellLo[1]) * strideY +
                                               (cc[2] - cellLo[2]))] = {view.cells[c].first, view.cells[c].count};
+            }
+            for (int a = 0; a < 3; ++a)
+                blockN[a] = (cellHi[a] - cellLo[a]) / kBlock + 1;
+            blocks.assign(static_cast<std::size_t>(blockN[0] * blockN[1] * blockN[2]), 0);
+            for (std::uint64_t c = 0; c < cells; ++c)
+            {
+                std::int64_t cc[3];
+                detail::unpackCell(view.cells[c].key, cc);
+                ++blocks[static_cast<std::size_t>(((cc[0] - cellLo[0]) / kBlock * blockN[1] + (cc[1] - cellLo[1]) / kBlock) *
+                                                      blockN[2] +
+                                                  (cc[2] - cellLo[2]) / kBlock)];
             }
         }
     }
