@@ -2,17 +2,21 @@
 include(GoogleTest)
 set(THROWKIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout (third-party models)")
 
-# throwkit_add_test(NAME SOURCES... LIBS ... [LABELS ...])
+# throwkit_add_test(NAME SOURCES... LIBS ... [LABELS ...] [PROPERTIES prop value ...])
 function(throwkit_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main throwkit_warnings)
   target_compile_definitions(${name} PRIVATE
     THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     THROWKIT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     THROWKIT_SHARED_DIR="${THROWKIT_SHARED_DIR}")
+  set(props ${T_PROPERTIES})
   if(T_LABELS)
-    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+    list(APPEND props LABELS "${T_LABELS}")
+  endif()
+  if(props)
+    gtest_discover_tests(${name} PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()

@@ -119,7 +119,7 @@ double releaseSpeedFor(const Eigen::Vector3d& release, const Eigen::Vector3d& ta
     const Eigen::Vector3d dir = releaseDirection(elevation, azimuth);
     // Horizontal distance travelled when coming down to the target height grows with speed: bisect.
     auto reach = [&](double v) {
-        const Flight f = fly(release, v * dir, target.z(), ball, 1e-3);
+        const Flight f = fly(release, v * dir, target.z(), ball, 2e-3);
         return f.reached ? (f.landing - release).head<2>().norm() : 0.0;
     };
     double lo = vacuum, hi = vacuum * 1.5;
@@ -127,7 +127,7 @@ double releaseSpeedFor(const Eigen::Vector3d& release, const Eigen::Vector3d& ta
         hi *= 1.5;
     if (reach(hi) < R)
         return std::numeric_limits<double>::quiet_NaN();
-    for (int it = 0; it < 60; ++it)
+    for (int it = 0; it < 60 && hi - lo > 1e-9 * hi; ++it)
     {
         const double mid = 0.5 * (lo + hi);
         (reach(mid) < R ? lo : hi) = mid;

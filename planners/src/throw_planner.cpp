@@ -301,7 +301,12 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     // Release direction and speed. Target mode: the release point decides both; solved per draw.
     const double g = req.ball.gravity;
     (void)g;
-    auto velocityFor = [&](const Eigen::Vector3d& releaseWorld, double& speed, Eigen::Vector3d& dir) {
+    BallModel vacuum = req.ball;
+    vacuum.drag = false;
+    // `exact` = false: the vacuum closed form, a cheap first guess used to reject lines that leave the map.
+    auto velocityFor = [&](const Eigen::Vector3d& releaseWorld, double& speed, Eigen::Vector3d& dir,
+                           bool exact = true) {
+        const BallModel& ball = exact ? req.ball : vacuum;
         if (!req.hasTarget)
         {
             speed = req.speed;
@@ -314,9 +319,9 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
         const double az = std::atan2(delta.y(), delta.x());
         double e = req.elevation;
         if (req.minimumSpeedElevation)
-            e = minimumSpeedElevation(releaseWorld, req.target, req.ball, &speed);
+            e = minimumSpeedElevation(releaseWorld, req.target, ball, &speed);
         else
-            speed = releaseSpeedFor(releaseWorld, req.target, e, req.ball);
+            speed = releaseSpeedFor(releaseWorld, req.target, e, ball);
         if (!std::isfinite(speed))
             return false;
         speed = std::max(0.0, speed - req.wristBoost);
@@ -367,16 +372,28 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
         Eigen::Vector3d u;
         Eigen::Vector3d releaseWorld = L0 + plan.base.translation;
         ReleaseProfileOptions po = req.profile;
-        bool ok = velocityFor(releaseWorld, speed, u);
+        bool ok = velocityFor(releaseWorld, speed, u, false);
         std::unique_ptr<ReleaseProfile> profile;
-        for (int it = 0; ok && it < 4; ++it)
+        for (int it = 0; ok && it < 5; ++it)
         {
             profile = std::make_unique<ReleaseProfile>(speed, po);
             const Eigen::Vector3d pr = L0 - profile->at(0).position * u;
             releaseWorld = pr + plan.base.translation;
+            if (req.hasTarget && it == 0)
+            {
+                // Cheap rejection with the vacuum guess before paying for the flight with drag.
+                const Eigen::Vector3d far = pr + (profile->length() + profile->at(0).position) * u;
+                if (!map.withinDistance(far, d) || !map.withinDistance(pr, d))
+                {
+                    ok = false;
+                    ++failLine;
+                    --failSpeed;  // counted below as a line that left the map, not as a ballistic failure
+                    break;
+                }
+            }
             double s2 = speed;
             Eigen::Vector3d u2;
-            ok = velocityFor(releaseWorld, s2, u2);
+            ok = velocityFor(releaseWorld, s2, u2, true);
             if (!ok || (std::fabs(s2 - speed) < 1e-6 * speed && (u2 - u).norm() < 1e-9))
                 break;
             speed = s2;

@@ -1,1 +1,13 @@
 throwkit_add_test(test_planners SOURCES test_ballistics.cpp test_profile.cpp LIBS throwkit::planners)
+if(THROWKIT_HAVE_THROW_PLANNER)
+  # The throw tests share one right_arm_waist map in build/test-srm-cache, built once by this fixture.
+  add_test(NAME srm_test_map_for_throws
+    COMMAND ${PROJECT_BINARY_DIR}/throwkit srm build --group right_arm_waist --ee ball --samples 1000000
+            --cache-dir ${PROJECT_BINARY_DIR}/test-srm-cache)
+  set_tests_properties(srm_test_map_for_throws PROPERTIES FIXTURES_SETUP srm_test_map TIMEOUT 600)
+  throwkit_add_test(test_throw SOURCES test_throw.cpp LIBS throwkit::planners
+    PROPERTIES FIXTURES_REQUIRED srm_test_map)
+  throwkit_add_test(test_throw_cli SOURCES test_throw_cli.cpp LIBS nlohmann_json::nlohmann_json
+    PROPERTIES FIXTURES_REQUIRED srm_test_map)
+  add_dependencies(test_throw_cli throwkit_cli)
+endif()

@@ -1,0 +1,201 @@
+// The throw planner end to end on the Hubo KHR-4: every check recomputed here from the exported samples,
+// independently of the planner's own bookkeeping.
+#include <throwkit/collision/checker.hpp>
+#include <throwkit/planners/setup.hpp>
+#include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/kinematics.hpp>
+#include <throwkit/robots/loader.hpp>
+#include <throwkit/srm/builder.hpp>
+#include <throwkit/srm/cache.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace throwkit;
+
+namespace
+{
+constexpr double kDeg = M_PI / 180;
+
+struct World
+{
+    robots::Model model = robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
+    collision::CollisionModel cm{model};
+    srm::SparseReachableMap map;
+    World()
+    {
+        srm::BuildOptions o;
+        o.group = "right_arm_waist";
+        o.ee = "ball";
+        o.samples = 1000000;
+        map = srm::findOrBuild(model, o, std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache");
+    }
+};
+
+const World& world()
+{
+    static const World w;
+    return w;
+}
+
+planners::ThrowRequest request(double speed, std::uint64_t seed)
+{
+    planners::ThrowRequest r;
+    r.speed = speed;
+    r.elevation = 45 * kDeg;
+    r.azimuth = 0;
+    r.seed = seed;
+    return r;
+}
+}  // namespace
+
+TEST(ThrowPlan, ExportedSamplesPassEveryCheckRecomputedIndependently)
+{
+    const World& w = world();
+    const planners::ThrowPlan p = planners::planThrow(w.model, w.cm, w.map, request(3.0, 1));
+    ASSERT_EQ(p.q.size(), p.times.size());
+    robots::Data kin(w.model);
+    collision::CollisionData cd(w.cm);
+    const int ee = w.model.linkIndex("ball");
+    double maxRatio = 0;
+    for (size_t i = 0; i < p.q.size(); ++i)
+    {
+        const Eigen::VectorXd& q = p.q[i];
+        // Uniform 200 Hz time line.
+        EXPECT_NEAR(p.times[i], 0.005 * static_cast<double>(i), 1e-9);
+        for (int k = 0; k < w.model.nq; ++k)
+        {
+            EXPECT_GE(q[k], w.model.lowerLimits[k] - 1e-12) << w.model.qName(k);
+            EXPECT_LE(q[k], w.model.upperLimits[k] + 1e-12) << w.model.qName(k);
+        }
+        robots::forwardKinematics(w.model, kin, q);
+        std::vector<collision::BodyPair> pairs;
+        EXPECT_EQ(collision::collidingPairsPlain(w.cm, cd, kin, pairs), 0) << "sample " << i;
+        if (i > 0)
+            for (int k = 0; k < w.model.nq; ++k)
+                maxRatio = std::max(maxRatio, std::fabs(q[k] - p.q[i - 1][k]) / 0.005 / w.model.velocityLimits[k]);
+    }
+    EXPECT_LE(maxRatio, 1.0);
+    EXPECT_TRUE(p.checks.allPassed());
+    EXPECT_LE(p.checks.maxTorqueRatio, 1.0);
+    EXPECT_GE(p.checks.zmpMinMargin, 0.0);
+    // The trajectory starts and ends at the SRDF home pose, at rest.
+    EXPECT_LT((p.q.front() - w.model.homeConfiguration()).norm(), 1e-9);
+    EXPECT_LT((p.q.back() - w.model.homeConfiguration()).norm(), 1e-9);
+    EXPECT_LT((p.q[1] - p.q[0]).cwiseAbs().maxCoeff(), 1e-3);
+
+    // During the hold the ball velocity by finite differences of FK matches the request: 2% and 1 degree.
+    const Eigen::Vector3d want = 3.0 * planners::releaseDirection(45 * kDeg, 0);
+    for (int i = p.holdStart + 1; i < p.holdEnd; ++i)
+    {
+        robots::forwardKinematics(w.model, kin, p.q[static_cast<size_t>(i - 1)], p.base);
+        const Eigen::Vector3d a = kin.linkPose[static_cast<size_t>(ee)].translation;
+        robots::forwardKinematics(w.model, kin, p.q[static_cast<size_t>(i + 1)], p.base);
+        const Eigen::Vector3d b = kin.linkPose[static_cast<size_t>(ee)].translation;
+        const Eigen::Vector3d v = (b - a) / 0.01;
+        EXPECT_NEAR(v.norm(), want.norm(), 0.02 * want.norm()) << "sample " << i;
+        EXPECT_LT(std::acos(std::min(1.0, v.normalized().dot(want.normalized()))), 1 * kDeg) << "sample " << i;
+    }
+    // The release height is that of a standing Hubo's hand (world origin on the ground between the feet).
+    EXPECT_GT(p.release.position.z(), 0.5);
+    EXPECT_LT(p.release.position.z(), 1.6);
+    // The reported release equals what the samples give.
+    EXPECT_LT((p.release.velocity - planners::ballVelocity(w.model, p.times, p.q, p.base, ee, p.release.sample)).norm(),
+              1e-12);
+}
+
+TEST(ThrowPlan, SetupAndReturnAreCollisionFreeAtAFinerResolution)
+{
+    const World& w = world();
+    const planners::ThrowPlan p = planners::planThrow(w.model, w.cm, w.map, request(3.0, 3));
+    std::vector<int> group;
+    for (const auto& n : p.groupJoints)
+        group.push_back(w.model.qIndex(n));
+    const Eigen::VectorXd home = w.model.homeConfiguration();
+    auto groupOf = [&](const Eigen::VectorXd& q) {
+        Eigen::VectorXd g(static_cast<Eigen::Index>(group.size()));
+        for (size_t k = 0; k < group.size(); ++k)
+            g[static_cast<Eigen::Index>(k)] = q[group[k]];
+        return g;
+    };
+    // The planner checks motions every 0.01 rad; recheck every 0.002 rad between consecutive samples.
+    for (int i = 1; i < static_cast<int>(p.q.size()); ++i)
+        if (i <= p.throwStart || i > p.throwEnd)
+            EXPECT_TRUE(planners::motionValid(w.model, w.cm, group, home, groupOf(p.q[static_cast<size_t>(i - 1)]),
+                                              groupOf(p.q[static_cast<size_t>(i)]), 0.002))
+                << "sample " << i;
+}
+
+TEST(ThrowPlan, SameSeedSamePlanOtherSeedOtherPlan)
+{
+    const World& w = world();
+    const planners::ThrowPlan a = planners::planThrow(w.model, w.cm, w.map, request(3.0, 5));
+    const planners::ThrowPlan b = planners::planThrow(w.model, w.cm, w.map, request(3.0, 5));
+    ASSERT_EQ(a.q.size(), b.q.size());
+    for (size_t i = 0; i < a.q.size(); ++i)
+        ASSERT_EQ(a.q[i], b.q[i]) << "sample " << i;
+    EXPECT_EQ(a.startPose, b.startPose);
+    const planners::ThrowPlan c = planners::planThrow(w.model, w.cm, w.map, request(3.0, 6));
+    EXPECT_NE(a.startPose, c.startPose);
+}
+
+TEST(ThrowPlan, SuccessRateOverSeeds)
+{
+    // 3 m/s at 45 degrees with right_arm_waist: the speed this model reaches reliably within its published
+    // velocity limits while the ZMP stays inside the feet (4.9 m/s, the paper's, does not fit: see README).
+    const World& w = world();
+    int ok = 0;
+    const int n = 10;
+    for (int s = 100; s < 100 + n; ++s)
+        try
+        {
+            const planners::ThrowPlan p = planners::planThrow(w.model, w.cm, w.map, request(3.0, s));
+            ok += p.checks.allPassed() ? 1 : 0;
+        }
+        catch (const InfeasibleError&)
+        {
+        }
+    EXPECT_GE(ok, 8) << ok << " of " << n;
+}
+
+TEST(ThrowPlan, InfeasibleAndBadRequests)
+{
+    const World& w = world();
+    planners::ThrowRequest fast = request(12.0, 1);
+    fast.maxDraws = 300;
+    try
+    {
+        planners::planThrow(w.model, w.cm, w.map, fast);
+        FAIL() << "12 m/s should be beyond the arm";
+    }
+    catch (const InfeasibleError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("no throw found"), std::string::npos) << e.what();
+    }
+    planners::ThrowRequest behind = request(3.0, 1);
+    behind.hasTarget = true;
+    behind.target = Eigen::Vector3d(-5, 0, 0.8);
+    EXPECT_THROW(planners::planThrow(w.model, w.cm, w.map, behind), InfeasibleError);
+    planners::ThrowRequest nan = request(std::nan(""), 1);
+    EXPECT_THROW(planners::planThrow(w.model, w.cm, w.map, nan), InputError);
+    planners::ThrowRequest wrongGroup = request(3.0, 1);
+    wrongGroup.group = "left_arm";
+    EXPECT_THROW(planners::planThrow(w.model, w.cm, w.map, wrongGroup), InputError);
+}
+
+TEST(ThrowPlan, TargetModeFliesToTheTarget)
+{
+    // A target 1.5 m ahead at ground level (about 3 m/s from the hand): the speed follows from the flight, and the ball flown from the
+    // exported release state lands there.
+    const World& w = world();
+    planners::ThrowRequest r;
+    r.hasTarget = true;
+    r.target = Eigen::Vector3d(1.5, -0.2, 0.0);
+    r.elevation = 45 * kDeg;
+    r.seed = 3;
+    const planners::ThrowPlan p = planners::planThrow(w.model, w.cm, w.map, r);
+    EXPECT_TRUE(p.flight.reached);
+    EXPECT_LT((p.flight.landing.head<2>() - r.target.head<2>()).norm(), 0.05);
+}

@@ -1,0 +1,83 @@
+// `throwkit throw plan`: files written, exit codes and messages of the external contract.
+#include "../common/cli_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using throwkit::test::runCli;
+
+namespace
+{
+const std::string kCache = std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache";
+}
+
+TEST(ThrowCli, WritesPlanTrajectoriesAndFigures)
+{
+    const std::string out = std::string(THROWKIT_BINARY_DIR) + "/test-throw-out";
+    std::filesystem::remove_all(out);
+    const auto r = runCli("throw plan --speed 3.0 --elevation-deg 45 --seed 1 --cache-dir " + kCache + " -o " + out +
+                          " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    for (const char* k : {"robot", "request", "release", "ball", "trajectory", "checks", "timing_ms", "seed"})
+        EXPECT_TRUE(plan.contains(k)) << k;
+    EXPECT_TRUE(plan["checks"]["self_collision_free"].get<bool>());
+    EXPECT_LE(plan["checks"]["max_velocity_ratio"].get<double>(), 1.0);
+    EXPECT_NEAR(plan["release"]["speed"].get<double>(), 3.0, 0.06);
+    // trajectory.csv: the documented header and one row per sample.
+    std::ifstream csv(out + "/trajectory.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,", 0), 0u) << header;
+    size_t rows = 0;
+    for (std::string line; std::getline(csv, line);)
+        ++rows;
+    EXPECT_EQ(rows, plan["trajectory"]["samples"].get<size_t>());
+    // trajectory.traj: 40 columns, no header, same row count.
+    std::ifstream traj(out + "/trajectory.traj");
+    std::string first;
+    std::getline(traj, first);
+    std::istringstream ss(first);
+    int cols = 0;
+    for (double v; ss >> v;)
+        ++cols;
+    EXPECT_EQ(cols, 40);
+    const auto plan2 = nlohmann::json::parse(std::ifstream(out + "/plan.json"));
+    EXPECT_EQ(plan2["release"]["speed"], plan["release"]["speed"]);
+    EXPECT_TRUE(std::filesystem::exists(out + "/ball_speed.png"));
+    EXPECT_TRUE(std::filesystem::exists(out + "/joint_velocities.png"));
+}
+
+TEST(ThrowCli, BadInputExitsTwoInfeasibleExitsOne)
+{
+    struct Case
+    {
+        std::string args, needle;
+        int code;
+    };
+    const std::vector<Case> cases = {
+        {"throw plan", "--speed", 2},
+        {"throw plan --speed nan", "--speed", 2},
+        {"throw plan --speed -1", "--speed", 2},
+        {"throw plan --speed abc", "--speed", 2},
+        {"throw plan --speed 3 --target 1,2,3", "exclude", 2},
+        {"throw plan --target 1,2", "--target", 2},
+        {"throw plan --speed 3 --hold -0.1", "--hold", 2},
+        {"throw plan --speed 3 --group nogroup", "unknown planning group", 2},
+        {"throw plan --speed 3 --srm /nonexistent.srm", "/nonexistent.srm", 2},
+        {"throw plan --speed 3 --ik newton", "--ik", 2},
+        {"throw plan --speed 3 --step", "--step", 2},
+        {"throw plan --target -5,0,0.8 --cache-dir " + kCache, "behind", 1},
+        {"throw plan --speed 12 --max-draws 200 --cache-dir " + kCache, "no throw found", 1},
+    };
+    for (const auto& c : cases)
+    {
+        const auto r = runCli(c.args);
+        EXPECT_EQ(r.exitCode, c.code) << c.args << "\n" << r.err;
+        EXPECT_FALSE(r.crashed) << c.args;
+        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\nstderr: " << r.err;
+    }
+}
