@@ -79,6 +79,18 @@ void expectBad(const std::string& args, const std::string& needle)
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\nstderr: " << r.err;
 }
 
+/// Removes this process' scratch folder when the tests end.
+class ScratchCleanup : public ::testing::Environment
+{
+public:
+    void TearDown() override
+    {
+        std::error_code ec;
+        fs::remove_all(fs::path(THROWKIT_BINARY_DIR) / "srm_cli_test" / std::to_string(::getpid()), ec);
+    }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 }  // namespace
 
 TEST(CliSrm, BuildInfoQueryFields)
