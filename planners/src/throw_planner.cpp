@@ -352,6 +352,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     collision::CollisionData cd(cm);
     srm::CounterRng rng(req.seed, 0x7401);
     int failLine = 0, failTrack = 0, failCollision = 0, failLimits = 0, failSpeed = 0;
+    double neededSpeed = req.hasTarget ? std::numeric_limits<double>::quiet_NaN() : req.speed;
     double bestRatio = std::numeric_limits<double>::infinity();
     std::string bestReason;
     bool accepted = false;
@@ -373,6 +374,8 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
         Eigen::Vector3d releaseWorld = L0 + plan.base.translation;
         ReleaseProfileOptions po = req.profile;
         bool ok = velocityFor(releaseWorld, speed, u, false);
+        if (ok)
+            neededSpeed = speed;
         std::unique_ptr<ReleaseProfile> profile;
         for (int it = 0; ok && it < 5; ++it)
         {
@@ -404,6 +407,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             ++failSpeed;
             continue;
         }
+        neededSpeed = speed;
         // Sample times on the control period with the release instant exactly on a sample.
         const double tr = profile->releaseTime();
         const int ir = static_cast<int>(std::ceil(tr / dt - 1e-9));
@@ -546,9 +550,11 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             << " exceeded a joint limit";
         if (failSpeed)
             why << ", " << failSpeed << " had no ballistic solution";
+        if (req.hasTarget && std::isfinite(neededSpeed))
+            why << "; the target needs about " << fmt(neededSpeed, 2) << " m/s from the hand";
         if (std::isfinite(bestRatio))
             why << "; best found: peak " << bestReason << " at " << fmt(bestRatio, 2)
-                << " x its limit, so about " << fmt((req.hasTarget ? 0.0 : req.speed) / bestRatio, 2)
+                << " x its limit, so about " << fmt(neededSpeed / bestRatio, 2)
                 << " m/s would fit along that line";
         throw InfeasibleError(why.str());
     }
