@@ -5,7 +5,11 @@
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+
+#include <fnmatch.h>
 #include <cmath>
 #include <regex>
 #include <sstream>
@@ -77,8 +81,26 @@ AcmResult generateAcm(const robots::Model& model, const AcmOptions& options)
             slot[static_cast<size_t>(a * n + b)] = static_cast<int>(res.pairs.size());
             res.pairs.push_back(p);
         }
+    auto isPattern = [](const std::string& t) { return t.find_first_of("*?[") != std::string::npos; };
     for (const auto& [ka, kb] : options.keep)
     {
+        if (isPattern(ka) || isPattern(kb))
+        {
+            int matched = 0;
+            for (auto& p : res.pairs)
+            {
+                const bool hit = (::fnmatch(ka.c_str(), p.a.c_str(), 0) == 0 && ::fnmatch(kb.c_str(), p.b.c_str(), 0) == 0) ||
+                                 (::fnmatch(ka.c_str(), p.b.c_str(), 0) == 0 && ::fnmatch(kb.c_str(), p.a.c_str(), 0) == 0);
+                if (hit && p.reason.empty())
+                {
+                    p.kept = true;
+                    ++matched;
+                }
+            }
+            if (matched == 0)
+                throw InputError("--keep: " + ka + "," + kb + " matches no pair of links with collision geometry");
+            continue;
+        }
         const int a = model.linkIndex(ka), b = model.linkIndex(kb);
         for (const auto& [name, idx] : {std::pair<std::string, int>{ka, a}, {kb, b}})
             if (idx < 0)
@@ -87,7 +109,47 @@ AcmResult generateAcm(const robots::Model& model, const AcmOptions& options)
         const int s = lo == hi ? -1 : slot[static_cast<size_t>(lo * n + hi)];
         if (s < 0)
             throw InputError("--keep: " + ka + "," + kb + " is not a pair of two links with collision geometry");
+        if (res.pairs[static_cast<size_t>(s)].reason == "Adjacent")
+            throw InputError("--keep: " + ka + "," + kb + " are adjacent; adjacent pairs are never checked");
         res.pairs[static_cast<size_t>(s)].kept = true;
+    }
+    std::vector<int> userDisabled;
+    for (const auto& [da, db] : options.disable)
+    {
+        const int a = model.linkIndex(da), b = model.linkIndex(db);
+        for (const auto& [name, idx] : {std::pair<std::string, int>{da, a}, {db, b}})
+            if (idx < 0)
+                throw InputError("--disable: unknown link '" + name + "'");
+        const int lo = std::min(a, b), hi = std::max(a, b);
+        const int s = lo == hi ? -1 : slot[static_cast<size_t>(lo * n + hi)];
+        if (s < 0)
+            throw InputError("--disable: " + da + "," + db + " is not a pair of two links with collision geometry");
+        if (res.pairs[static_cast<size_t>(s)].kept)
+            throw InputError("--disable: " + da + "," + db + " is also kept by --keep");
+        userDisabled.push_back(s);
+    }
+
+    // Focus sets: q indices moved in each focused pass.
+    std::vector<std::vector<int>> focusSets;
+    for (const auto& f : options.focus)
+    {
+        std::vector<int> set;
+        size_t start = 0;
+        while (start <= f.size())
+        {
+            size_t end = f.find('+', start);
+            if (end == std::string::npos)
+                end = f.size();
+            const std::string name = f.substr(start, end - start);
+            const robots::Group* g = model.group(name);
+            if (!g)
+                throw InputError("--focus: unknown group '" + name + "' (see `throwkit robot info`)");
+            for (int k : g->qIndices)
+                if (std::find(set.begin(), set.end(), k) == set.end())
+                    set.push_back(k);
+            start = end + 1;
+        }
+        focusSets.push_back(set);
     }
 
     std::vector<BodyPair> hits;
@@ -98,39 +160,59 @@ AcmResult generateAcm(const robots::Model& model, const AcmOptions& options)
     for (const auto& h : hits)
         res.pairs[static_cast<size_t>(slot[static_cast<size_t>(h.a * n + h.b)])].atHome = true;
 
-    // Random samples, uniform within the limits (continuous joints: one turn; unbounded prismatic: +-1 m).
+    // Random samples, uniform within the limits (continuous joints: one turn; unbounded prismatic: +-1 m):
+    // first over every joint, then over each focus set with the other joints at home.
     std::uint64_t state = options.seed;
-    Eigen::VectorXd q(model.nq);
-    const int step = std::max(1, options.samples / 100);
-    for (int k = 0; k < options.samples; ++k)
-    {
-        for (int i = 0; i < model.nq; ++i)
+    auto draw = [&](int i) {
+        double lo = model.lowerLimits[i], hi = model.upperLimits[i];
+        if (!std::isfinite(lo) || !std::isfinite(hi))
         {
-            double lo = model.lowerLimits[i], hi = model.upperLimits[i];
-            if (!std::isfinite(lo) || !std::isfinite(hi))
-            {
-                const bool revolute = model.joints[static_cast<size_t>(model.qJoint[static_cast<size_t>(i)])].type !=
-                                      robots::JointType::Prismatic;
-                lo = std::isfinite(lo) ? lo : (revolute ? -M_PI : -1.0);
-                hi = std::isfinite(hi) ? hi : (revolute ? M_PI : 1.0);
-            }
-            q[i] = lo + (hi - lo) * uniform01(state);
+            const bool revolute = model.joints[static_cast<size_t>(model.qJoint[static_cast<size_t>(i)])].type !=
+                                  robots::JointType::Prismatic;
+            lo = std::isfinite(lo) ? lo : (revolute ? -M_PI : -1.0);
+            hi = std::isfinite(hi) ? hi : (revolute ? M_PI : 1.0);
         }
-        robots::forwardKinematics(model, kin, q);
-        collidingPairs(cm, cd, kin, hits);
-        for (const auto& h : hits)
-            ++res.pairs[static_cast<size_t>(slot[static_cast<size_t>(h.a * n + h.b)])].collisions;
-        if (options.progress && ((k + 1) % step == 0 || k + 1 == options.samples))
-            options.progress(k + 1, options.samples);
-    }
+        return lo + (hi - lo) * uniform01(state);
+    };
+    const Eigen::VectorXd home = model.homeConfiguration();
+    Eigen::VectorXd q(model.nq);
+    const int total = options.samples * static_cast<int>(1 + focusSets.size());
+    const int step = std::max(1, total / 100);
+    int done = 0;
+    for (int pass = -1; pass < static_cast<int>(focusSets.size()); ++pass)
+        for (int k = 0; k < options.samples; ++k)
+        {
+            if (pass < 0)
+                for (int i = 0; i < model.nq; ++i)
+                    q[i] = draw(i);
+            else
+            {
+                q = home;
+                for (int i : focusSets[static_cast<size_t>(pass)])
+                    q[i] = draw(i);
+            }
+            robots::forwardKinematics(model, kin, q);
+            collidingPairs(cm, cd, kin, hits);
+            for (const auto& h : hits)
+            {
+                AcmPair& p = res.pairs[static_cast<size_t>(slot[static_cast<size_t>(h.a * n + h.b)])];
+                ++(pass < 0 ? p.collisions : p.focusCollisions);
+            }
+            ++done;
+            if (options.progress && (done % step == 0 || done == total))
+                options.progress(done, total);
+        }
 
+    for (int s : userDisabled)
+        if (res.pairs[static_cast<size_t>(s)].reason.empty())
+            res.pairs[static_cast<size_t>(s)].reason = "User";
     for (auto& p : res.pairs)
     {
         if (p.reason.empty() && !p.kept)
         {
             if (p.collisions > options.alwaysFraction * options.samples)
                 p.reason = "Always";
-            else if (p.collisions == 0)
+            else if (p.collisions == 0 && p.focusCollisions == 0)
                 p.reason = "Never";
         }
         if (!p.reason.empty())
@@ -156,10 +238,53 @@ std::string srdfWithDisabledPairs(const std::string& srdfText, const std::string
     if (srdfText.empty())
         return "<?xml version=\"1.0\"?>\n<robot name=\"" + xmlEscape(robotName) + "\">\n" + block.str() + "</robot>\n";
 
-    // Drop the old elements (self-closing or with a closing tag), each with its own line when it had one.
+    // The old pairs usually form one block (elements, their comments, whitespace): replace the block in place.
+    // Otherwise drop the elements one by one and append the new block before </robot>.
+    static const std::regex element(R"(<disable_collisions\b[^>]*?(/>|>[\s\S]*?</disable_collisions\s*>))");
+    static const std::regex comment(R"(<!--[\s\S]*?-->)");
+    std::smatch first;
+    if (std::regex_search(srdfText, first, element))
+    {
+        size_t begin = static_cast<size_t>(first.position(0)), stop = begin;
+        for (auto it = std::sregex_iterator(srdfText.begin(), srdfText.end(), element); it != std::sregex_iterator(); ++it)
+            stop = static_cast<size_t>(it->position(0) + it->length(0));
+        // Trailing comment on the last element's line, and comments/whitespace right before the first element.
+        const size_t eol = srdfText.find('\n', stop);
+        const std::string tail = srdfText.substr(stop, eol == std::string::npos ? std::string::npos : eol - stop);
+        if (std::regex_match(tail, std::regex(R"([ \t]*(<!--[\s\S]*?-->[ \t]*)*)")))
+            stop = eol == std::string::npos ? srdfText.size() : eol;
+        while (true)
+        {
+            size_t b = begin;
+            while (b > 0 && std::isspace(static_cast<unsigned char>(srdfText[b - 1])))
+                --b;
+            if (b >= 3 && srdfText.compare(b - 3, 3, "-->") == 0)
+            {
+                const size_t open = srdfText.rfind("<!--", b - 3);
+                if (open == std::string::npos || srdfText.compare(open, 4, "<!--") != 0 ||
+                    srdfText.find("-->", open) != b - 3)
+                    break;
+                begin = open;
+                continue;
+            }
+            break;
+        }
+        // Back to the start of the first line of the block.
+        while (begin > 0 && (srdfText[begin - 1] == ' ' || srdfText[begin - 1] == '\t'))
+            --begin;
+        const std::string region = srdfText.substr(begin, stop - begin);
+        const std::string rest = std::regex_replace(std::regex_replace(region, element, ""), comment, "");
+        if (std::all_of(rest.begin(), rest.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+        {
+            std::string blockText = block.str();
+            if (!blockText.empty() && blockText.back() == '\n')
+                blockText.pop_back();
+            return srdfText.substr(0, begin) + blockText + srdfText.substr(stop);
+        }
+    }
     static const std::regex oldPairs(
         R"((\n[ \t]*)?<disable_collisions\b[^>]*?(/>|>[\s\S]*?</disable_collisions\s*>)[ \t]*)");
-    static const std::regex oldHeader(R"(\n[ \t]*<!-- (generated by throwkit collision acm|throwkit collision acm)[^>]*-->[ \t]*)");
+    static const std::regex oldHeader(R"(\n[ \t]*<!-- generated by throwkit collision acm[\s\S]*?-->[ \t]*)");
     std::string text = std::regex_replace(srdfText, oldPairs, "");
     text = std::regex_replace(text, oldHeader, "");
     const size_t end = text.rfind("</robot>");

@@ -303,6 +303,12 @@ CollisionModel::CollisionModel(const robots::Model& model, const CheckerOptions&
     m.geomRadius.assign(static_cast<size_t>(m.geomWords * 64), 0.0);
     for (int i = 0; i < m.nGeom; ++i)
         m.geomRadius[static_cast<size_t>(i)] = m.linkGeom[static_cast<size_t>(m.geomLinks[static_cast<size_t>(i)])].radius;
+    m.groundBits.assign(static_cast<size_t>(m.geomWords), 0);
+    for (int l : m.groundLinks)
+    {
+        const int i = m.geomIndex[static_cast<size_t>(l)];
+        m.groundBits[static_cast<size_t>(i >> 6)] |= std::uint64_t(1) << (i & 63);
+    }
     for (const auto& p : m.selfPairs)
     {
         const int i = m.geomIndex[static_cast<size_t>(p.a)], j = m.geomIndex[static_cast<size_t>(p.b)];
@@ -462,6 +468,45 @@ inline std::uint64_t overlapBits(const Impl& m, const DImpl& d, int i, int base,
     }
     return out;
 #endif
+}
+
+/// Bits of `enabled` (ground-checked links base..base+63) whose link bounding spheres reach below height h.
+inline std::uint64_t belowBits(const Impl& m, const DImpl& d, int base, std::uint64_t enabled, double h)
+{
+    std::uint64_t out = 0;
+#if defined(__AVX512F__)
+    const __m512d H = _mm512_set1_pd(h);
+    for (int k = 0; k < 8; ++k)
+    {
+        if (((enabled >> (8 * k)) & 0xFF) == 0)
+            continue;
+        const size_t j = static_cast<size_t>(base + 8 * k);
+        const __m512d low = _mm512_sub_pd(_mm512_loadu_pd(&d.cz[j]), _mm512_loadu_pd(&m.geomRadius[j]));
+        out |= static_cast<std::uint64_t>(_mm512_cmp_pd_mask(low, H, _CMP_LE_OQ)) << (8 * k);
+    }
+    return out & enabled;
+#else
+    for (std::uint64_t bits = enabled; bits; bits &= bits - 1)
+    {
+        const int b = __builtin_ctzll(bits);
+        const size_t j = static_cast<size_t>(base + b);
+        if (d.cz[j] - m.geomRadius[j] <= h)
+            out |= std::uint64_t(1) << b;
+    }
+    return out;
+#endif
+}
+
+/// Visit the ground-checked links whose bounding sphere reaches below h, in link order; stop when f is true.
+template <class F>
+inline bool forEachGroundCandidate(const Impl& m, const DImpl& d, double h, F&& f)
+{
+    for (int w = 0; w < m.geomWords; ++w)
+        for (std::uint64_t bits = belowBits(m, d, 64 * w, m.groundBits[static_cast<size_t>(w)], h); bits;
+             bits &= bits - 1)
+            if (f(m.geomLinks[static_cast<size_t>(64 * w + __builtin_ctzll(bits))]))
+                return true;
+    return false;
 }
 
 /// Visit the enabled self pairs whose link spheres overlap, in sorted (a, b) order; stop when f returns true.
@@ -877,9 +922,8 @@ Verdict check(const CollisionModel& cm, CollisionData& cd, const robots::Data& k
     {
         const double h = groundAt(m, d, kin);
         const fcl::Transform3d gtf = groundTf(h);
-        for (int l : m.groundLinks)
-            if (groundLinkFast(m, d, kin, l, h, gtf))
-                return Verdict::GroundCollision;
+        if (forEachGroundCandidate(m, d, h, [&](int l) { return groundLinkFast(m, d, kin, l, h, gtf); }))
+            return Verdict::GroundCollision;
     }
     for (const BodyPair& p : m.worldPairs)
         if (worldPairFast(m, d, kin, p))
@@ -902,9 +946,11 @@ int collidingPairs(const CollisionModel& cm, CollisionData& cd, const robots::Da
     {
         const double h = groundAt(m, d, kin);
         const fcl::Transform3d gtf = groundTf(h);
-        for (int l : m.groundLinks)
+        forEachGroundCandidate(m, d, h, [&](int l) {
             if (groundLinkFast(m, d, kin, l, h, gtf))
                 out.push_back({l, m.groundBody});
+            return false;
+        });
     }
     for (const BodyPair& p : m.worldPairs)
         if (worldPairFast(m, d, kin, p))

@@ -96,6 +96,7 @@ struct CollisionModel::Impl
     std::vector<std::uint64_t> rowBits;
     std::vector<double> geomRadius;  ///< link bounding sphere radius per geometry index, padded (0)
     size_t maxCandidates = 0;        ///< shape pairs of all enabled self pairs
+    std::vector<std::uint64_t> groundBits;  ///< per geometry index: checked against the ground
     int words = 0;                   ///< 64-bit words per bitset row
     std::vector<std::uint64_t> adjacentBits, enabledBits;  ///< nBodies x words
     std::vector<BodyPair> enabledPairs;  ///< sorted, every kind

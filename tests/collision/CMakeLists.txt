@@ -17,3 +17,11 @@ if(TARGET throwkit_cli AND EXISTS ${PROJECT_SOURCE_DIR}/tests/data/collision_cas
   add_test(NAME collision_regress
     COMMAND $<TARGET_FILE:throwkit_cli> collision regress ${PROJECT_SOURCE_DIR}/tests/data/collision_cases.json)
 endif()
+
+# Independent check of the case file from the URDF numbers alone (no FCL): slow (about 2 minutes), label long.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/tests/data/collision_cases.json)
+  add_test(NAME collision_cases_independent
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/shell_distance.py ${PROJECT_SOURCE_DIR}/tests/data/collision_cases.json)
+  set_tests_properties(collision_cases_independent PROPERTIES LABELS long)
+endif()

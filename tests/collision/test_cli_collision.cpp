@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 using throwkit::test::runCli;
 
@@ -199,4 +200,32 @@ TEST(CliCollision, RegressPassesAndFails)
     EXPECT_NE(r.err.find("no_such_link"), std::string::npos);
     r = runCli("collision regress " + writeFile("not_json.json", "{cases: oops"));
     EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST(CliCollision, ShippedHuboCasesAreWellFormedAndPass)
+{
+    const std::string file = std::string(THROWKIT_SOURCE_DIR) + "/tests/data/collision_cases.json";
+    std::ifstream in(file);
+    ASSERT_TRUE(in.good()) << file;
+    const auto doc = nlohmann::json::parse(in);
+    ASSERT_TRUE(doc["cases"].is_array());
+    EXPECT_GE(doc["cases"].size(), 40u);
+    std::set<std::string> names;
+    int colliding = 0;
+    for (const auto& c : doc["cases"])
+    {
+        const std::string name = c["name"];
+        EXPECT_TRUE(names.insert(name).second) << name;
+        ASSERT_TRUE(c.contains("comment")) << name;
+        EXPECT_GT(c["comment"].get<std::string>().size(), 40u) << name << ": justify the case by the geometry";
+        ASSERT_TRUE(c.contains("pairs")) << name << ": every shipped case lists its exact pairs";
+        EXPECT_EQ(c["collision"].get<bool>(), !c["pairs"].empty()) << name;
+        colliding += c["collision"].get<bool>() ? 1 : 0;
+    }
+    EXPECT_GE(colliding, 15);
+    const auto r = runCli("collision regress --json " + file);
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["cases"], doc["cases"].size());
+    EXPECT_EQ(j["passed"], doc["cases"].size());
 }

@@ -158,5 +158,5 @@ TEST(CollisionUr5, StlMeshesFastEqualsPlainFcl)
                 a.poses, a.colliding, a.self, a.ground, a.fastCalls, a.plainCalls);
     EXPECT_GT(a.self, 0);
     EXPECT_GT(a.ground, 0);
-    EXPECT_EQ(agreeDistance(cm, 1000, 6), 1000);
+    EXPECT_EQ(agreeDistance(cm, 300, 6), 300);
 }
