@@ -306,8 +306,8 @@ void runAcm(const AcmArgs& args)
                    {"file", args.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.output)}});
         return;
     }
-    std::printf("%d samples in %.2f s: %zu pairs of links with geometry, %zu disabled (", res.samples, res.seconds,
-                res.pairs.size(), res.disabled.size());
+    std::printf("%d uniform + %zu x %d focused samples in %.2f s: %zu pairs of links with geometry, %zu disabled (",
+                res.samples, args.focus.size(), res.samples, res.seconds, res.pairs.size(), res.disabled.size());
     bool first = true;
     for (const auto& [reason, c] : counts)
     {
