@@ -101,6 +101,22 @@ CollisionModel::CollisionModel(const robots::Model& model, const CheckerOptions&
             lg.radius = std::max(lg.radius, (sh.sphereCenter - lg.center).norm() + sh.sphereRadius);
         }
         lg.radius += kCullSlack;
+        Eigen::Vector3d blo = Eigen::Vector3d::Constant(INFINITY), bhi = -blo;
+        for (int s = lg.first; s < lg.first + lg.count; ++s)
+        {
+            const Shape& sh = m.shapes[static_cast<size_t>(s)];
+            for (int c = 0; c < 8; ++c)
+            {
+                const Eigen::Vector3d corner(c & 1 ? sh.obbHalf.x() : -sh.obbHalf.x(),
+                                             c & 2 ? sh.obbHalf.y() : -sh.obbHalf.y(),
+                                             c & 4 ? sh.obbHalf.z() : -sh.obbHalf.z());
+                const Eigen::Vector3d p = sh.local.act(sh.obbCenter + corner);
+                blo = blo.cwiseMin(p);
+                bhi = bhi.cwiseMax(p);
+            }
+        }
+        lg.boxCenter = 0.5 * (blo + bhi);
+        lg.boxHalf = 0.5 * (bhi - blo) + Eigen::Vector3d::Constant(kCullSlack);
     }
 
     // Bodies: links, ground, world boxes.
@@ -537,7 +553,11 @@ inline void ensureShape(const Impl& m, DImpl& d, const robots::Data& kin, int s)
     const Shape& sh = m.shapes[static_cast<size_t>(s)];
     const auto& L = kin.linkPose[static_cast<size_t>(sh.link)];
     fcl::Transform3d& tf = d.shapeTf[static_cast<size_t>(s)];
-    tf.linear().noalias() = L.rotation * sh.local.rotation;
+    if (sh.permuted)
+        for (int j = 0; j < 3; ++j)
+            tf.linear().col(j) = sh.sign[j] * L.rotation.col(sh.perm[j]);
+    else
+        tf.linear().noalias() = L.rotation * sh.local.rotation;
     tf.translation().noalias() = L.rotation * sh.local.translation;
     tf.translation() += L.translation;
     d.shapeCenter[static_cast<size_t>(s)].noalias() = L.rotation * sh.sphereCenter;
@@ -586,6 +606,16 @@ inline bool obbOverlap(const Eigen::Matrix3d& Ra, const Eigen::Vector3d& ca, con
     if (std::fabs(t[1] * R(0, 2) - t[0] * R(1, 2)) > ea[0] * A(1, 2) + ea[1] * A(0, 2) + eb[0] * A(2, 1) + eb[1] * A(2, 0))
         return false;
     return true;
+}
+
+/// Second broadphase stage: the link-frame boxes of two links (poses from FK only).
+inline bool linkBoxesOverlap(const Impl& m, const robots::Data& kin, int a, int b)
+{
+    const LinkGeom& ga = m.linkGeom[static_cast<size_t>(a)];
+    const LinkGeom& gb = m.linkGeom[static_cast<size_t>(b)];
+    const auto& La = kin.linkPose[static_cast<size_t>(a)];
+    const auto& Lb = kin.linkPose[static_cast<size_t>(b)];
+    return obbOverlap(La.rotation, La.act(ga.boxCenter), ga.boxHalf, Lb.rotation, Lb.act(gb.boxCenter), gb.boxHalf);
 }
 
 /// Squared distance between segments p1-q1 and p2-q2 (Ericson 5.1.9).
@@ -702,6 +732,8 @@ inline fcl::Transform3d groundTf(double h)
 /// Shape pairs of one link pair whose spheres overlapped: true on a contact (certain or FCL's).
 inline bool linkPairCollides(const Impl& m, DImpl& d, const robots::Data& kin, int a, int b)
 {
+    if (!linkBoxesOverlap(m, kin, a, b))
+        return false;
     const LinkGeom& ga = m.linkGeom[static_cast<size_t>(a)];
     const LinkGeom& gb = m.linkGeom[static_cast<size_t>(b)];
     ensureLinkShapes(m, d, kin, a);
@@ -721,6 +753,8 @@ bool selfCollisionFast(const Impl& m, DImpl& d, const robots::Data& kin)
 {
     d.candidates.clear();
     const bool certain = forEachSelfCandidate(m, d, [&](int a, int b) {
+        if (!linkBoxesOverlap(m, kin, a, b))
+            return false;
         const LinkGeom& ga = m.linkGeom[static_cast<size_t>(a)];
         const LinkGeom& gb = m.linkGeom[static_cast<size_t>(b)];
         ensureLinkShapes(m, d, kin, a);

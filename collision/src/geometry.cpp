@@ -219,6 +219,34 @@ Shape makeShape(const robots::Model& model, int link, int element, const Checker
     sh.sphereRadius += kCullSlack;
     sh.capsuleRadius += sh.capsule ? kCullSlack : 0.0;
     sh.sphereCenter = sh.local.act(sh.obbCenter);
+    // Snap an axis-aligned origin rotation (rpy multiples of pi/2 give entries like 6e-17) to an exact signed
+    // permutation; the shape's orientation changes by < 1e-12 rad and the queries skip a 3x3 product.
+    sh.permuted = true;
+    for (int j = 0; j < 3 && sh.permuted; ++j)
+    {
+        int found = -1;
+        for (int i = 0; i < 3; ++i)
+        {
+            const double v = sh.local.rotation(i, j);
+            if (std::fabs(std::fabs(v) - 1.0) < 1e-12)
+            {
+                found = i;
+                sh.sign[j] = v > 0 ? 1.0 : -1.0;
+            }
+            else if (std::fabs(v) > 1e-12)
+                found = -2;
+        }
+        if (found < 0)
+            sh.permuted = false;
+        else
+            sh.perm[j] = static_cast<std::int8_t>(found);
+    }
+    if (sh.permuted)
+        for (int j = 0; j < 3; ++j)
+        {
+            sh.local.rotation.col(j).setZero();
+            sh.local.rotation(sh.perm[j], j) = sh.sign[j];
+        }
     return sh;
 }
 

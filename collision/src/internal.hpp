@@ -39,6 +39,11 @@ struct Shape
     int link = -1;
     int element = 0;                                   ///< index in links[link].collisions
     robots::Transform local;                           ///< shape frame in the link frame
+    /// local.rotation as a signed permutation (URDF origins are mostly axis-aligned): column j of the world
+    /// rotation is sign[j] * column perm[j] of the link's rotation, no matrix product needed.
+    bool permuted = false;
+    std::int8_t perm[3] = {0, 1, 2};
+    double sign[3] = {1, 1, 1};
     std::shared_ptr<fcl::CollisionGeometryd> geom;     ///< the checked (padded, scaled) shape
     // Pre-test volumes of the checked shape (all grown by kCullSlack):
     Eigen::Vector3d obbCenter = Eigen::Vector3d::Zero();  ///< oriented box centre in the shape frame
@@ -67,6 +72,9 @@ struct LinkGeom
     int first = 0, count = 0;
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double radius = 0.0;  ///< grown by kCullSlack
+    /// Box aligned with the link frame around all the link's shapes (their oriented boxes), grown by kCullSlack:
+    /// a second broadphase stage that needs only the link pose (no per-shape transforms).
+    Eigen::Vector3d boxCenter = Eigen::Vector3d::Zero(), boxHalf = Eigen::Vector3d::Zero();
 };
 
 /// A world box ready for the pre-tests.
