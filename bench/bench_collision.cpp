@@ -6,6 +6,9 @@
 //   SelfCollisionFree/{throwkit,fcl_allpairs}    the same on collision-free random poses only (the worst case
 //                                               for early exit: every pair must be cleared; what the SRM keeps)
 //   SelfCollisionArm/{throwkit,fcl_allpairs}     SRM-style poses: right_arm_waist random, the rest at home
+//   FkThenCheckArm/{throwkit,fcl_allpairs}       the SRM builder's inner loop: FK of the whole body into one Data,
+//                                               then the check (the link poses are in cache, as in real use)
+//   FkArm/throwkit                               that FK alone, to subtract
 //   CollidingPairs/{throwkit,fcl_allpairs}       every colliding pair (no early exit)
 //   MinDistance/{throwkit,fcl_allpairs}          minimum signed distance (fcl::distance on every pair)
 // Forward kinematics is done beforehand (1024 poses cycled, so branch prediction cannot learn one pose); the time
@@ -39,6 +42,7 @@ struct Fixture
     robots::Model model;
     std::unique_ptr<collision::CollisionModel> cm;
     std::vector<robots::Data> wholeBody, free, arm;
+    std::vector<Eigen::VectorXd> armQ;
 
     Fixture()
     {
@@ -71,6 +75,7 @@ struct Fixture
             robots::Data d(model);
             robots::forwardKinematics(model, d, q);
             arm.push_back(d);
+            armQ.push_back(q);
         }
     }
     const std::vector<robots::Data>& poses(PoseSet s) const
@@ -139,6 +144,27 @@ void registerAll()
             run(st, s.set, [&](const robots::Data& d) { return collision::checkPlain(*f.cm, cd, d); });
         });
     }
+    // FK + check on one Data (hot), as the SRM builder does it.
+    auto fkThen = [](benchmark::State& st, int mode) {
+        auto& f = fixture();
+        collision::CollisionData cd(*f.cm);
+        robots::Data kin(f.model);
+        size_t i = 0;
+        for (auto _ : st)
+        {
+            robots::forwardKinematics(f.model, kin, f.armQ[i]);
+            if (mode == 0)
+                benchmark::DoNotOptimize(collision::check(*f.cm, cd, kin));
+            else if (mode == 1)
+                benchmark::DoNotOptimize(collision::checkPlain(*f.cm, cd, kin));
+            else
+                benchmark::DoNotOptimize(kin.linkPose.back().translation.x());
+            i = (i + 1) & 1023;
+        }
+    };
+    benchmark::RegisterBenchmark("FkThenCheckArm/throwkit", [fkThen](benchmark::State& st) { fkThen(st, 0); });
+    benchmark::RegisterBenchmark("FkThenCheckArm/fcl_allpairs", [fkThen](benchmark::State& st) { fkThen(st, 1); });
+    benchmark::RegisterBenchmark("FkArm/throwkit", [fkThen](benchmark::State& st) { fkThen(st, 2); });
     benchmark::RegisterBenchmark("CollidingPairs/throwkit", [](benchmark::State& st) {
         auto& f = fixture();
         collision::CollisionData cd(*f.cm);

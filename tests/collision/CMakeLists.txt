@@ -3,11 +3,11 @@ throwkit_add_test(test_collision
   SOURCES test_checker.cpp test_acm.cpp
   LIBS throwkit::collision Threads::Threads)
 
-# The shipped Hubo KHR-4 and the UR5 from ../shared/models (label external: skipped when the folder is absent).
-throwkit_add_test(test_collision_models
-  SOURCES test_models.cpp
-  LIBS throwkit::collision
-  LABELS external)
+# The shipped Hubo KHR-4: 10,000 random poses, fast path == plain FCL (verdict, pairs, minimum distance).
+throwkit_add_test(test_collision_hubo SOURCES test_hubo.cpp LIBS throwkit::collision)
+
+# The UR5 with STL meshes from ../shared/models (label external: skipped when the folder is absent).
+throwkit_add_test(test_collision_ur5 SOURCES test_ur5.cpp LIBS throwkit::collision LABELS external)
 
 throwkit_add_test(test_cli_collision SOURCES test_cli_collision.cpp LIBS throwkit::robots nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_collision throwkit_cli)
