@@ -203,7 +203,7 @@ void runCollide(const CollideArgs& args)
     std::printf("checked %zu pairs%s\n", cm.enabledPairs().size(),
                 co.ground ? (", ground at z = " + std::to_string(cm.groundHeightAt(kin)) + " m").c_str() : "");
     for (const auto& l : limits)
-        std::printf("warning: %s = %.6f is outside its limits [%.6f, %.6f] (checked anyway)\n",
+        std::fprintf(stderr, "warning: %s = %.6f is outside its limits [%.6f, %.6f] (checked anyway)\n",
                     l["joint"].get<std::string>().c_str(), l["value"].get<double>(), l["lower"].get<double>(),
                     l["upper"].get<double>());
 }
