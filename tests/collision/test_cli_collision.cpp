@@ -48,10 +48,9 @@ TEST(CliCollision, CollideJson)
     EXPECT_EQ(j["collision"], false);
     EXPECT_TRUE(j["pairs"].is_array());
     EXPECT_TRUE(j["pairs"].empty());
-    // Arms hang 1 cm beside the torso: the closest pair is an upper arm and the torso... or the hand and the thigh
-    // (2 cm); either way a small positive distance.
-    EXPECT_GT(j["min_distance"].get<double>(), 0.0);
-    EXPECT_LT(j["min_distance"].get<double>(), 0.03);
+    // The closest checked pair is a forearm (r 0.035 at |y| 0.2) beside the torso box (|y| <= 0.15): 0.015 m
+    // (the upper arm vs the torso is adjacent through the geometry-less shoulder link).
+    EXPECT_NEAR(j["min_distance"].get<double>(), 0.015, 1e-6);
     EXPECT_EQ(j["within_limits"], true);
 
     // Left forearm swung across into the torso (roll toward the body, elbow bent).
@@ -65,8 +64,7 @@ TEST(CliCollision, CollideJson)
         torso |= p[0] == "torso" || p[1] == "torso";
     EXPECT_TRUE(torso) << j["pairs"].dump();
 
-    // Padding 2.5 cm per shell closes the 1 cm arm-torso gap at the zero pose... no: arm-torso is not checked
-    // (adjacent through the shoulder); the hand-thigh gap is 2 cm, so 1.5 cm per shell closes it.
+    // 1.5 cm of padding per shell closes gaps below 3 cm (the 1.5 cm forearm-torso gap at zero).
     r = runCli("collide --json --robot " + urdf + " --padding 0.015");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     j = nlohmann::json::parse(r.out);
