@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <cmath>
 #include <sstream>
@@ -500,21 +499,6 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
                 ratio = zr;
                 why = "balance (ZMP " + fmt(-lc.zmpMinMargin * 1000, 0) + " mm outside the support polygon)";
             }
-        }
-        if (std::getenv("THROWKIT_DEBUG_PLAN"))
-        {
-            // Per-sample peak velocity ratio (debug): shows where along the line the limit binds.
-            std::fprintf(stderr, "draw %d: ratio %.2f (%s), %zu samples, hold [%d,%d]:", plan.draws, ratio, why.c_str(),
-                         qs.size(), static_cast<int>(std::ceil((profile->holdStart() - tLine.front()) / dt)),
-                         static_cast<int>(std::floor((profile->holdEnd() - tLine.front()) / dt)));
-            for (size_t i = 1; i + 1 < qs.size(); i += 4)
-            {
-                double r = 0;
-                for (int k : groupQ)
-                    r = std::max(r, std::fabs(qs[i + 1][k] - qs[i - 1][k]) / (2 * dt) / model.velocityLimits[k]);
-                std::fprintf(stderr, " %.2f", r);
-            }
-            std::fprintf(stderr, "\n");
         }
         if (ratio > 1.0)
         {
