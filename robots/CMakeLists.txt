@@ -3,6 +3,7 @@ add_library(robots
   src/loader.cpp
   src/kinematics.cpp
   src/dynamics.cpp
+  src/balance.cpp
   src/joint_parser.cpp)
 add_library(throwkit::robots ALIAS robots)
 set_target_properties(robots PROPERTIES OUTPUT_NAME throwkit_robots EXPORT_NAME robots)

@@ -3,15 +3,20 @@
 namespace throwkit::robots
 {
 
-void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-          const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::Ref<Eigen::VectorXd> tau, const Eigen::Vector3d& gravity,
-          const std::vector<PointMass>& carried, Eigen::Matrix<double, 6, 1>* baseWrench)
+namespace
+{
+
+/// Both passes with the root moving as given (zero for the fixed base). Leaves in data.force[0] / moment[0]
+/// the wrench (about the root origin) that the root needs from outside.
+void newtonEuler(const Model& model, Data& data, const BaseMotion& base, const Eigen::Ref<const Eigen::VectorXd>& v,
+                 const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::Ref<Eigen::VectorXd> tau,
+                 const Eigen::Vector3d& gravity, const std::vector<PointMass>& carried)
 {
     const size_t n = model.links.size();
-    // Forward pass.
-    data.omega[0].setZero();
-    data.alpha[0].setZero();
-    data.accel[0] = -gravity;
+    // Forward pass. Gravity enters as an upward acceleration of everything (Featherstone 2008 sect. 5.3).
+    data.omega[0] = base.angularVelocity;
+    data.alpha[0] = base.angularAcceleration;
+    data.accel[0] = base.linearAcceleration - gravity;
     for (size_t i = 1; i < n; ++i)
     {
         const Joint& j = model.joints[i];
@@ -74,10 +79,33 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
         data.force[p] += data.force[i];
         data.moment[p] += data.moment[i] + r.cross(data.force[i]);
     }
+}
+
+}  // namespace
+
+void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& v,
+          const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::Ref<Eigen::VectorXd> tau, const Eigen::Vector3d& gravity,
+          const std::vector<PointMass>& carried, Eigen::Matrix<double, 6, 1>* baseWrench)
+{
+    newtonEuler(model, data, BaseMotion{}, v, a, tau, gravity, carried);
     if (baseWrench)
     {
         baseWrench->head<3>() = data.force[0];
         baseWrench->tail<3>() = data.moment[0];
+    }
+}
+
+void rneaFloating(const Model& model, Data& data, const BaseMotion& base, const Eigen::Ref<const Eigen::VectorXd>& v,
+                  const Eigen::Ref<const Eigen::VectorXd>& a, Eigen::Ref<Eigen::VectorXd> tau,
+                  const Eigen::Vector3d& gravity, const std::vector<PointMass>& carried,
+                  Eigen::Matrix<double, 6, 1>* contactWrench)
+{
+    newtonEuler(model, data, base, v, a, tau, gravity, carried);
+    if (contactWrench)
+    {
+        // Moment transported from the root origin to the world origin: n_O = n_root + p_root x f.
+        contactWrench->head<3>() = data.force[0];
+        contactWrench->tail<3>() = data.moment[0] + data.linkPose[0].translation.cross(data.force[0]);
     }
 }
 
