@@ -2,7 +2,7 @@ set(THROWKIT_PLANNERS_SOURCES src/ballistics.cpp src/profile.cpp)
 # The throw planner needs the collision and SRM libraries (and OMPL); the ball flight and profiles do not.
 if(TARGET collision AND TARGET srm AND TARGET ik)
   find_package(ompl REQUIRED)
-  list(APPEND THROWKIT_PLANNERS_SOURCES src/setup.cpp src/throw_planner.cpp)
+  list(APPEND THROWKIT_PLANNERS_SOURCES src/setup.cpp src/throw_planner.cpp src/stance.cpp)
   set(THROWKIT_HAVE_THROW_PLANNER ON PARENT_SCOPE)
   set(THROWKIT_HAVE_THROW_PLANNER ON)
 endif()
@@ -15,7 +15,7 @@ target_include_directories(planners PUBLIC
 target_link_libraries(planners PUBLIC throwkit::robots PRIVATE $<BUILD_INTERFACE:throwkit_warnings>)
 if(THROWKIT_HAVE_THROW_PLANNER)
   target_include_directories(planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(planners PUBLIC throwkit::collision throwkit::srm throwkit::ik PRIVATE ${OMPL_LIBRARIES})
+  target_link_libraries(planners PUBLIC throwkit::collision throwkit::srm throwkit::ik throwkit::walking PRIVATE ${OMPL_LIBRARIES})
 endif()
 install(TARGETS planners EXPORT throwkit-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,5 +1,6 @@
 throwkit_add_test(test_planners SOURCES test_ballistics.cpp test_profile.cpp LIBS throwkit::planners)
 if(THROWKIT_HAVE_THROW_PLANNER)
+  throwkit_add_test(test_stance SOURCES test_stance.cpp LIBS throwkit::planners)
   # The throw tests share one right_arm_waist map in build/test-srm-cache, built once by this fixture.
   add_test(NAME srm_test_map_for_throws
     COMMAND ${PROJECT_BINARY_DIR}/throwkit srm build --group right_arm_waist --ee ball --samples 1000000
