@@ -1,0 +1,85 @@
+// Directional speed capacity: closed forms, a primal certificate and the dual bound on random Jacobians.
+#include <throwkit/ik/capacity.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <random>
+
+using throwkit::ik::speedCapacity;
+
+TEST(SpeedCapacity, CartesianJointsGiveTheBoxExtent)
+{
+    // Three prismatic joints along x, y, z with limits v: the velocity box; its extent along u is
+    // min_k v_k / |u_k|.
+    const Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d v(1.0, 2.0, 0.5);
+    const Eigen::Vector3d u = Eigen::Vector3d(1, 1, 1).normalized();
+    Eigen::VectorXd qdot(3);
+    const double c = speedCapacity(J, v, u, qdot);
+    EXPECT_NEAR(c, std::min({1.0, 2.0, 0.5}) * std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR((J * qdot - c * u).norm(), 0.0, 1e-12);
+}
+
+TEST(SpeedCapacity, PlanarTwoLinkArmClosedForm)
+{
+    // Planar 2R arm, unit links, elbow at 90 degrees, embedded in 3-D (z row zero, plus a third joint that
+    // only moves z so the problem stays 3-D). Moving along the tip's x direction: J_x = (-y1 - y2, -y2).
+    const double q1 = 0.0, q2 = M_PI / 2;
+    Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+    J(0, 0) = -std::sin(q1) - std::sin(q1 + q2);
+    J(1, 0) = std::cos(q1) + std::cos(q1 + q2);
+    J(0, 1) = -std::sin(q1 + q2);
+    J(1, 1) = std::cos(q1 + q2);
+    J(2, 2) = 1.0;
+    // J = [[-1, -1, 0], [1, 0, 0], [0, 0, 1]]. Along -x with vmax = 1: qdot1 + qdot2 = s and qdot1 = 0 (no y
+    // motion), so s = 1 (joint 2 at its limit).
+    const Eigen::Vector3d v(1, 1, 1);
+    EXPECT_NEAR(speedCapacity(J, v, Eigen::Vector3d(-1, 0, 0)), 1.0, 1e-12);
+    // Along +y: qdot1 = s, qdot2 = -s: s = 1.
+    EXPECT_NEAR(speedCapacity(J, v, Eigen::Vector3d(0, 1, 0)), 1.0, 1e-12);
+}
+
+TEST(SpeedCapacity, PrimalCertificateMeetsDualBoundOnRandomJacobians)
+{
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n01;
+    std::uniform_real_distribution<double> vr(0.5, 20.0);
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+        const int n = 3 + trial % 6;
+        Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n);
+        Eigen::VectorXd v(n), qdot(n);
+        for (int k = 0; k < n; ++k)
+        {
+            J.col(k) = Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
+            v[k] = vr(rng);
+        }
+        const Eigen::Vector3d u = Eigen::Vector3d(n01(rng), n01(rng), n01(rng)).normalized();
+        const double c = speedCapacity(J, v, u, qdot);
+        ASSERT_GT(c, 0.0);
+        // Primal: the returned joint velocity is feasible and reaches c along u.
+        EXPECT_LT((J * qdot - c * u).norm(), 1e-9 * (1 + c)) << "trial " << trial;
+        for (int k = 0; k < n; ++k)
+            EXPECT_LE(std::fabs(qdot[k]), v[k] * (1 + 1e-9)) << "trial " << trial << " joint " << k;
+        // Dual: every lambda with u.lambda > 0 bounds c from above (weak duality), so c is the maximum.
+        for (int s = 0; s < 50; ++s)
+        {
+            Eigen::Vector3d l(n01(rng), n01(rng), n01(rng));
+            if (u.dot(l) <= 1e-3)
+                continue;
+            double h = 0;
+            for (int k = 0; k < n; ++k)
+                h += std::fabs(v[k] * J.col(k).dot(l));
+            EXPECT_LE(c, h / u.dot(l) * (1 + 1e-12));
+        }
+    }
+}
+
+TEST(SpeedCapacity, ZeroWhenNoJointMovesAlongU)
+{
+    Eigen::Matrix<double, 3, 2> J;
+    J << 1, 0, 0, 1, 0, 0;  // moves in x-y only
+    EXPECT_EQ(speedCapacity(J, Eigen::Vector2d(1, 1), Eigen::Vector3d(0, 0, 1)), 0.0);
+}
