@@ -1,5 +1,6 @@
 #include <throwkit/ik/capacity.hpp>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <cmath>
