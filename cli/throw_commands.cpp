@@ -48,6 +48,7 @@ struct ThrowArgs
     RobotOptions robot;
     double speed = NAN, elevationDeg = 45.0, azimuthDeg = 0.0, hold = 0.1, wristBoost = 0.0;
     std::string target, group = "right_arm_waist", ee = "ball", srmFile, cacheDir, out, ikMethod = "jt";
+    std::string anchor = "release";
     std::uint64_t seed = 1, samples = 1000000;
     bool step = false, json = false, minSpeedElevation = false, elevationGiven = false;
     double maxAccel = 60.0, maxJerk = 1500.0, rate = 200.0;
@@ -247,6 +248,9 @@ void registerThrowCommands(CLI::App& app)
     plan->add_option("--max-jerk", args->maxJerk, "ball jerk limit along the line [m/s^3] (default 1500)");
     plan->add_option("--rate", args->rate, "sample rate of the trajectory [Hz] (default 200)");
     plan->add_option("--max-draws", args->maxDraws, "L_d(0) draws before giving up (default 3000)");
+    plan->add_option("--anchor", args->anchor,
+                     "map pose the line grows from: release (default; the hold starts from a fast posture) or start "
+                     "(L_d(0), the paper's order)");
     plan->add_option("--ik", args->ikMethod, "jt (Jacobian transpose, eq. 5) or dls (damped least squares)");
     plan->add_option("--log-level", args->logLevel, "OMPL log level: debug, info, warn (default), error, none");
     plan->add_option("-o,--output", args->out, "output folder for plan.json, trajectory.csv/.traj and figures");
@@ -298,6 +302,10 @@ void registerThrowCommands(CLI::App& app)
             req.ik.method = ik::Method::DampedLeastSquares;
         else if (a.ikMethod != "jt")
             throw InputError("--ik: '" + a.ikMethod + "' is not jt or dls");
+        if (a.anchor == "start")
+            req.anchor = planners::LineAnchor::Start;
+        else if (a.anchor != "release")
+            throw InputError("--anchor: '" + a.anchor + "' is not release or start");
         req.elevation = a.elevationDeg * kDeg;
         req.azimuth = a.azimuthDeg * kDeg;
         req.profile.hold = a.hold;

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/Cholesky>
+
+#include <algorithm>
 
 #include <cmath>
 #include <limits>
@@ -101,6 +104,86 @@ double speedCapacity(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dyna
 {
     Eigen::VectorXd none;
     return speedCapacity(J, vmax, u, none);
+}
+
+}  // namespace throwkit::ik
+
+namespace throwkit::ik
+{
+
+double ascendSpeedCapacity(const robots::Model& model, robots::Data& data, const robots::JointSubset& subset,
+                           int link, const Eigen::Vector3d& u, Eigen::VectorXd& q,
+                           const CapacityAscentOptions& options)
+{
+    const int n = subset.size();
+    const auto& idx = subset.qIndices();
+    Eigen::VectorXd vmax(n), grad(n), step(n);
+    for (int c = 0; c < n; ++c)
+        vmax[c] = model.velocityLimits[idx[static_cast<size_t>(c)]];
+    Eigen::MatrixXd J(6, n);
+    const robots::Chain chain(model, link);
+    auto evaluate = [&]() {
+        robots::forwardKinematics(model, data, chain, q);
+        robots::computeJacobian(model, data, link, subset, J);
+        return speedCapacity(J.topRows<3>(), vmax, u);
+    };
+    robots::forwardKinematics(model, data, chain, q);
+    const Eigen::Vector3d x0 = data.linkPose[static_cast<size_t>(link)].translation;
+    double best = evaluate();
+    Eigen::VectorXd bestQ = q;
+    for (int it = 0; it < options.iterations; ++it)
+    {
+        const double c0 = evaluate();
+        const Eigen::Matrix<double, 3, Eigen::Dynamic> J3 = J.topRows<3>();
+        for (int c = 0; c < n; ++c)
+        {
+            const int k = idx[static_cast<size_t>(c)];
+            const double h = q[k] + options.gradientStep > model.upperLimits[k] ? -options.gradientStep
+                                                                                  : options.gradientStep;
+            q[k] += h;
+            grad[c] = (evaluate() - c0) / h;
+            q[k] -= h;
+        }
+        // Null-space projection N = I - J^+ J of the gradient.
+        const Eigen::Matrix3d JJt = J3 * J3.transpose() + 1e-10 * Eigen::Matrix3d::Identity();
+        step = grad - J3.transpose() * JJt.ldlt().solve(J3 * grad);
+        const double m = step.cwiseAbs().maxCoeff();
+        if (!(m > 1e-12))
+            break;
+        step *= options.step / m;
+        for (int c = 0; c < n; ++c)
+        {
+            const int k = idx[static_cast<size_t>(c)];
+            q[k] = std::clamp(q[k] + step[c], model.lowerLimits[k], model.upperLimits[k]);
+        }
+        for (int r = 0; r < options.corrections; ++r)
+        {
+            robots::forwardKinematics(model, data, chain, q);
+            robots::computeJacobian(model, data, link, subset, J);
+            const Eigen::Vector3d e = x0 - data.linkPose[static_cast<size_t>(link)].translation;
+            const Eigen::Matrix<double, 3, Eigen::Dynamic> Jc = J.topRows<3>();
+            const Eigen::Matrix3d A = Jc * Jc.transpose() + 1e-8 * Eigen::Matrix3d::Identity();
+            step = Jc.transpose() * A.ldlt().solve(e);
+            for (int c = 0; c < n; ++c)
+            {
+                const int k = idx[static_cast<size_t>(c)];
+                q[k] = std::clamp(q[k] + step[c], model.lowerLimits[k], model.upperLimits[k]);
+            }
+        }
+        robots::forwardKinematics(model, data, chain, q);
+        const double drift = (data.linkPose[static_cast<size_t>(link)].translation - x0).norm();
+        const double c1 = evaluate();
+        if (drift < 1e-6 && c1 > best)
+        {
+            best = c1;
+            bestQ = q;
+        }
+        else if (drift >= 1e-6)
+            break;  // the correction could not hold the point (a limit or a singularity): keep the best so far
+    }
+    q = bestQ;
+    robots::forwardKinematics(model, data, chain, q);
+    return best;
 }
 
 }  // namespace throwkit::ik

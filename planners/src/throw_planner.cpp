@@ -1,5 +1,6 @@
 #include <throwkit/planners/throw_planner.hpp>
 
+#include <throwkit/ik/capacity.hpp>
 #include <throwkit/robots/dynamics.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
@@ -350,7 +351,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     robots::Data kin(model), kinChain(model);
     collision::CollisionData cd(cm);
     srm::CounterRng rng(req.seed, 0x7401);
-    int failLine = 0, failTrack = 0, failCollision = 0, failLimits = 0, failSpeed = 0;
+    int failLine = 0, failTrack = 0, failCollision = 0, failLimits = 0, failSpeed = 0, failCapacity = 0;
     double neededSpeed = req.hasTarget ? std::numeric_limits<double>::quiet_NaN() : req.speed;
     double bestRatio = std::numeric_limits<double>::infinity();
     std::string bestReason;
@@ -363,65 +364,117 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     const std::vector<bool> leg = legJoints(model);
     Eigen::VectorXd v(model.nq), a(model.nq), tau(model.nq);
     Eigen::VectorXd stepLo(static_cast<Eigen::Index>(groupQ.size())), stepHi(static_cast<Eigen::Index>(groupQ.size()));
+    Eigen::VectorXd vmaxGroup(static_cast<Eigen::Index>(groupQ.size()));
+    for (size_t k = 0; k < groupQ.size(); ++k)
+        vmaxGroup[static_cast<Eigen::Index>(k)] = model.velocityLimits[groupQ[k]];
+    const robots::JointSubset subset(model, groupQ);
+    Eigen::MatrixXd Jfull(6, static_cast<Eigen::Index>(groupQ.size()));
+    double bestCapacity = 0;  // fastest map pose drawn, along its own release direction [m/s]
+    Eigen::VectorXd q = home, anchorQ = home;
+    double ascentMs = 0;
+    std::vector<Eigen::VectorXd> qs;
+    std::vector<double> tLine;
     for (plan.draws = 1; plan.draws <= req.maxDraws && !accepted; ++plan.draws)
     {
         const std::uint32_t idx = map.randomPose(rng);
-        const Eigen::Vector3d L0 = map.position(idx);  // root frame
-        // Release speed for this start (target mode: fixed point on the release point, which the speed moves).
+        const Eigen::Vector3d P = map.position(idx);  // root frame
         double speed = 0;
         Eigen::Vector3d u;
-        Eigen::Vector3d releaseWorld = L0 + plan.base.translation;
-        ReleaseProfileOptions po = req.profile;
-        bool ok = velocityFor(releaseWorld, speed, u, false);
-        if (ok)
-            neededSpeed = speed;
         std::unique_ptr<ReleaseProfile> profile;
-        for (int it = 0; ok && it < 5; ++it)
+        Eigen::Vector3d pr;  // release point, root frame
+        if (req.anchor == LineAnchor::Release)
         {
-            profile = std::make_unique<ReleaseProfile>(speed, po);
-            const Eigen::Vector3d pr = L0 - profile->at(0).position * u;
-            releaseWorld = pr + plan.base.translation;
-            if (req.hasTarget && it == 0)
+            // The drawn pose is the release: its point fixes the release velocity (target mode) and its joints
+            // must be able to move the ball that fast along u at all (the exact speed capacity, a cheap test
+            // before any tracking).
+            pr = P;
+            if (!velocityFor(pr + plan.base.translation, speed, u, true))
             {
-                // Cheap rejection with the vacuum guess before paying for the flight with drag.
-                const Eigen::Vector3d far = pr + (profile->length() + profile->at(0).position) * u;
-                if (!map.withinDistance(far, d) || !map.withinDistance(pr, d))
-                {
-                    ok = false;
-                    ++failLine;
-                    --failSpeed;  // counted below as a line that left the map, not as a ballistic failure
-                    break;
-                }
+                ++failSpeed;
+                continue;
             }
-            double s2 = speed;
-            Eigen::Vector3d u2;
-            ok = velocityFor(releaseWorld, s2, u2, true);
-            if (!ok || (std::fabs(s2 - speed) < 1e-6 * speed && (u2 - u).norm() < 1e-9))
-                break;
-            speed = s2;
-            u = u2;
+            neededSpeed = speed;
+            const float* stored = map.jointValues(idx);
+            for (size_t k = 0; k < groupQ.size(); ++k)
+                q[groupQ[k]] = static_cast<double>(stored[k]);
+            robots::forwardKinematics(model, kinChain, q);
+            robots::computeJacobian(model, kinChain, ee, subset, Jfull);
+            double cap = req.velocityMargin * ik::speedCapacity(Jfull.topRows<3>(), vmaxGroup, u);
+            if (cap < req.capacityPrefilter * speed)
+            {
+                ++failCapacity;
+                bestCapacity = std::max(bestCapacity, cap);
+                continue;
+            }
+            // Self-motion at the release point towards the fastest posture (the map holds a few of the
+            // redundant arm's postures per cell; the fastest is rarely among them).
+            const auto tAscent = Clock::now();
+            cap = req.velocityMargin * ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, req.anchorAscent);
+            ascentMs += msSince(tAscent);
+            bestCapacity = std::max(bestCapacity, cap);
+            if (cap < req.capacityFactor * speed)
+            {
+                ++failCapacity;
+                continue;
+            }
+            anchorQ = q;
+            profile = std::make_unique<ReleaseProfile>(speed, req.profile);
         }
-        if (!ok || !profile)
+        else
         {
-            ++failSpeed;
-            continue;
+            // The paper's order: L_d(0) is the drawn point and the release lies down the line from it.
+            // Release speed for this start (target mode: fixed point on the release point, which the speed moves).
+            Eigen::Vector3d releaseWorld = P + plan.base.translation;
+            bool ok = velocityFor(releaseWorld, speed, u, false);
+            if (ok)
+                neededSpeed = speed;
+            for (int it = 0; ok && it < 5; ++it)
+            {
+                profile = std::make_unique<ReleaseProfile>(speed, req.profile);
+                const Eigen::Vector3d p = P - profile->at(0).position * u;
+                releaseWorld = p + plan.base.translation;
+                if (req.hasTarget && it == 0)
+                {
+                    // Cheap rejection with the vacuum guess before paying for the flight with drag.
+                    const Eigen::Vector3d far = p + (profile->length() + profile->at(0).position) * u;
+                    if (!map.withinDistance(far, d) || !map.withinDistance(p, d))
+                    {
+                        ok = false;
+                        ++failLine;
+                        --failSpeed;  // counted below as a line that left the map, not as a ballistic failure
+                        break;
+                    }
+                }
+                double s2 = speed;
+                Eigen::Vector3d u2;
+                ok = velocityFor(releaseWorld, s2, u2, true);
+                if (!ok || (std::fabs(s2 - speed) < 1e-6 * speed && (u2 - u).norm() < 1e-9))
+                    break;
+                speed = s2;
+                u = u2;
+            }
+            if (!ok || !profile)
+            {
+                ++failSpeed;
+                continue;
+            }
+            neededSpeed = speed;
+            pr = P - profile->at(0).position * u;
         }
-        neededSpeed = speed;
         // Sample times on the control period with the release instant exactly on a sample.
         const double tr = profile->releaseTime();
         const int ir = static_cast<int>(std::ceil(tr / dt - 1e-9));
         const int nAfter = static_cast<int>(std::ceil((profile->duration() - tr) / dt - 1e-9));
-        const Eigen::Vector3d pr = L0 - profile->at(0).position * u;
         line.clear();
-        std::vector<double> tLine;
+        tLine.clear();
         for (int i = 0; i <= ir + nAfter; ++i)
         {
             const double t = tr + (i - ir) * dt;
             tLine.push_back(t);
             line.push_back(pr + profile->at(t).position * u);
         }
-        // Eq. 6: every point of the line within d of the map (the far end first: it fails most often).
-        bool inMap = map.withinDistance(line.back(), d);
+        // Eq. 6: every point of the line within d of the map (the ends first: they fail most often).
+        bool inMap = map.withinDistance(line.back(), d) && map.withinDistance(line.front(), d);
         for (size_t i = 0; inMap && i < line.size(); ++i)
             inMap = map.withinDistance(line[i], d);
         if (!inMap)
@@ -429,47 +482,65 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             ++failLine;
             continue;
         }
-        // Eq. 5: Jacobian-transpose tracking from the stored pose.
+        // Eq. 5: Jacobian-transpose tracking from the stored pose, outwards from the anchor sample in both
+        // directions of time (only forwards when the anchor is L_d(0)). Each step stays within the joints'
+        // speed limits of its neighbour in time, which is symmetric, so tracking backwards is as valid.
         const auto tIk = Clock::now();
-        Eigen::VectorXd q = home;
-        const float* stored = map.jointValues(idx);
-        for (size_t k = 0; k < groupQ.size(); ++k)
-            q[groupQ[k]] = static_cast<double>(stored[k]);
-        std::vector<Eigen::VectorXd> qs;
+        const int anchor = req.anchor == LineAnchor::Release ? ir : 0;
+        if (req.anchor == LineAnchor::Release)
+            q = anchorQ;
+        else
+        {
+            q = home;
+            const float* stored = map.jointValues(idx);
+            for (size_t k = 0; k < groupQ.size(); ++k)
+                q[groupQ[k]] = static_cast<double>(stored[k]);
+        }
+        qs.assign(line.size(), Eigen::VectorXd());
         double maxErr = 0, maxHoldErr = 0;
         bool tracked = true, free = true;
         const double holdA = profile->holdStart() - 1e-9, holdB = profile->holdEnd() + 1e-9;
-        for (size_t i = 0; i < line.size(); ++i)
-        {
+        auto trackTo = [&](int i, const Eigen::VectorXd* neighbour) {
             ik::TrackResult res;
-            if (req.velocityBounded && i > 0)
+            if (req.velocityBounded && neighbour)
             {
                 for (size_t c = 0; c < groupQ.size(); ++c)
                 {
                     const double dqMax = req.velocityMargin * model.velocityLimits[groupQ[c]] * dt;
-                    stepLo[static_cast<Eigen::Index>(c)] = qs.back()[groupQ[c]] - dqMax;
-                    stepHi[static_cast<Eigen::Index>(c)] = qs.back()[groupQ[c]] + dqMax;
+                    stepLo[static_cast<Eigen::Index>(c)] = (*neighbour)[groupQ[c]] - dqMax;
+                    stepHi[static_cast<Eigen::Index>(c)] = (*neighbour)[groupQ[c]] + dqMax;
                 }
-                res = tracker.solveBounded(kinChain, q, line[i], stepLo, stepHi);
+                res = tracker.solveBounded(kinChain, q, line[static_cast<size_t>(i)], stepLo, stepHi);
             }
             else
-                res = tracker.solve(kinChain, q, line[i]);
-            const bool inHold = tLine[i] >= holdA && tLine[i] <= holdB;
+                res = tracker.solve(kinChain, q, line[static_cast<size_t>(i)]);
+            const double ti = tLine[static_cast<size_t>(i)];
+            const bool inHold = ti >= holdA && ti <= holdB;
             maxErr = std::max(maxErr, res.error);
             if (inHold)
                 maxHoldErr = std::max(maxHoldErr, res.error);
             if (res.error > (inHold ? req.holdTolerance : req.lineTolerance))
             {
                 tracked = false;
-                break;
+                return false;
             }
             robots::forwardKinematics(model, kin, q);
             if (collision::check(cm, cd, kin) != collision::Verdict::Free)
             {
                 free = false;
-                break;
+                return false;
             }
-            qs.push_back(q);
+            qs[static_cast<size_t>(i)] = q;
+            return true;
+        };
+        bool ok = trackTo(anchor, nullptr);
+        for (int i = anchor + 1; ok && i < static_cast<int>(line.size()); ++i)
+            ok = trackTo(i, &qs[static_cast<size_t>(i - 1)]);
+        if (ok && anchor > 0)
+        {
+            q = qs[static_cast<size_t>(anchor)];
+            for (int i = anchor - 1; ok && i >= 0; --i)
+                ok = trackTo(i, &qs[static_cast<size_t>(i + 1)]);
         }
         ikMs += msSince(tIk);
         if (!tracked)
@@ -525,13 +596,18 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     --plan.draws;
     plan.timingMs["srm_start_and_ik"] = msSince(tSearch);
     plan.timingMs["ik"] = ikMs;
+    plan.timingMs["posture"] = ascentMs;
     if (!accepted)
     {
         std::ostringstream why;
-        why << "no throw found in " << req.maxDraws << " draws of L_d(0) from the map: " << failLine
+        why << "no throw found in " << req.maxDraws << " draws of "
+            << (req.anchor == LineAnchor::Release ? "release poses" : "L_d(0)") << " from the map: " << failLine
             << " lines left the map (eq. 6, d = " << fmt(d) << " m), " << failTrack << " could not be tracked within "
             << fmt(req.holdTolerance * 1000, 1) << " mm, " << failCollision << " collided, " << failLimits
             << " exceeded a joint limit";
+        if (failCapacity)
+            why << ", " << failCapacity << " release poses could not move the ball that fast within the joint speed"
+                << " limits (x " << fmt(req.velocityMargin, 2) << ")";
         if (failSpeed)
             why << ", " << failSpeed << " had no ballistic solution";
         if (req.hasTarget && std::isfinite(neededSpeed))
@@ -540,6 +616,26 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             why << "; best found: peak " << bestReason << " at " << fmt(bestRatio, 2)
                 << " x its limit, so about " << fmt(neededSpeed / bestRatio, 2)
                 << " m/s would fit along that line";
+        if (req.anchor == LineAnchor::Release && !req.hasTarget)
+        {
+            // The map's fastest pose in the requested direction bounds what any line could reach.
+            const Eigen::Vector3d u = releaseDirection(req.elevation, req.azimuth);
+            double top = 0;
+            for (std::uint32_t i = 0; i < map.numPoses(); ++i)
+            {
+                const float* stored = map.jointValues(i);
+                for (size_t k = 0; k < groupQ.size(); ++k)
+                    q[groupQ[k]] = static_cast<double>(stored[k]);
+                robots::forwardKinematics(model, kinChain, q);
+                robots::computeJacobian(model, kinChain, ee, subset, Jfull);
+                top = std::max(top, ik::speedCapacity(Jfull.topRows<3>(), vmaxGroup, u));
+            }
+            why << "; the fastest map pose moves the ball at " << fmt(top, 2) << " m/s in that direction with"
+                << " every joint at its speed limit (" << fmt(req.velocityMargin * top, 2) << " m/s at the "
+                << fmt(req.velocityMargin, 2) << " margin)";
+        }
+        else if (bestCapacity > 0)
+            why << "; the fastest release pose drawn reaches " << fmt(bestCapacity, 2) << " m/s along its direction";
         throw InfeasibleError(why.str());
     }
 

@@ -83,3 +83,51 @@ TEST(SpeedCapacity, ZeroWhenNoJointMovesAlongU)
     J << 1, 0, 0, 1, 0, 0;  // moves in x-y only
     EXPECT_EQ(speedCapacity(J, Eigen::Vector2d(1, 1), Eigen::Vector3d(0, 0, 1)), 0.0);
 }
+
+// ---- self-motion towards a faster posture, on the Hubo's right arm and waist --------------------------------
+
+#include <throwkit/robots/kinematics.hpp>
+#include <throwkit/robots/loader.hpp>
+
+TEST(AscendSpeedCapacity, RaisesTheCapacityWhileTheBallStaysPut)
+{
+    using namespace throwkit;
+    const robots::Model model = robots::loadModel(robots::defaultRobotPath());
+    const robots::Group* g = model.group("right_arm_waist");
+    ASSERT_NE(g, nullptr);
+    const std::vector<int> q_idx = g->qIndices;
+    const robots::JointSubset subset(model, q_idx);
+    const int ball = model.linkIndex("ball");
+    const Eigen::Vector3d u = Eigen::Vector3d(1, 0, 1).normalized();
+    std::mt19937_64 rng(11);
+    robots::Data data(model);
+    Eigen::MatrixXd J(6, subset.size());
+    Eigen::VectorXd vmax(subset.size());
+    for (int c = 0; c < subset.size(); ++c)
+        vmax[c] = model.velocityLimits[q_idx[static_cast<size_t>(c)]];
+    int raised = 0;
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        Eigen::VectorXd q = model.homeConfiguration();
+        for (int k : q_idx)
+            q[k] = std::uniform_real_distribution<double>(model.lowerLimits[k], model.upperLimits[k])(rng);
+        robots::forwardKinematics(model, data, q);
+        const Eigen::Vector3d x0 = data.linkPose[static_cast<size_t>(ball)].translation;
+        robots::computeJacobian(model, data, ball, subset, J);
+        const double before = ik::speedCapacity(J.topRows<3>(), vmax, u);
+        const double after = ik::ascendSpeedCapacity(model, data, subset, ball, u, q);
+        // The returned value is the capacity of the returned posture, never below the start's.
+        robots::forwardKinematics(model, data, q);
+        robots::computeJacobian(model, data, ball, subset, J);
+        EXPECT_NEAR(after, ik::speedCapacity(J.topRows<3>(), vmax, u), 1e-9);
+        EXPECT_GE(after, before - 1e-12);
+        EXPECT_LT((data.linkPose[static_cast<size_t>(ball)].translation - x0).norm(), 1e-6);
+        for (int k : q_idx)
+        {
+            EXPECT_GE(q[k], model.lowerLimits[k] - 1e-12);
+            EXPECT_LE(q[k], model.upperLimits[k] + 1e-12);
+        }
+        raised += after > before * 1.05;
+    }
+    EXPECT_GE(raised, 10);  // the arm is redundant: most random postures have a faster neighbour
+}

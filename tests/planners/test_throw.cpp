@@ -160,6 +160,28 @@ TEST(ThrowPlan, SuccessRateOverSeeds)
     EXPECT_GE(ok, 8) << ok << " of " << n;
 }
 
+TEST(ThrowPlan, PaperOrderStartAnchorAlsoPlans)
+{
+    // L_d(0) drawn from the map and the line tracked forwards only (Lofaro et al. 2012 as published).
+    const World& w = world();
+    int ok = 0;
+    for (int s = 1; s <= 4; ++s)
+    {
+        planners::ThrowRequest r = request(3.0, s);
+        r.anchor = planners::LineAnchor::Start;
+        try
+        {
+            const planners::ThrowPlan p = planners::planThrow(w.model, w.cm, w.map, r);
+            ok += p.checks.allPassed() ? 1 : 0;
+            EXPECT_NEAR(p.release.speed, 3.0, 0.02 * 3.0);
+        }
+        catch (const InfeasibleError&)
+        {
+        }
+    }
+    EXPECT_GE(ok, 2);
+}
+
 TEST(ThrowPlan, InfeasibleAndBadRequests)
 {
     const World& w = world();
@@ -172,7 +194,14 @@ TEST(ThrowPlan, InfeasibleAndBadRequests)
     }
     catch (const InfeasibleError& e)
     {
-        EXPECT_NE(std::string(e.what()).find("no throw found"), std::string::npos) << e.what();
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no throw found"), std::string::npos) << what;
+        // The best found: the map's fastest pose along the direction, below the request.
+        const auto at = what.find("the fastest map pose moves the ball at ");
+        ASSERT_NE(at, std::string::npos) << what;
+        const double top = std::stod(what.substr(at + std::string("the fastest map pose moves the ball at ").size()));
+        EXPECT_GT(top, 3.0);
+        EXPECT_LT(top, 12.0);
     }
     planners::ThrowRequest behind = request(3.0, 1);
     behind.hasTarget = true;

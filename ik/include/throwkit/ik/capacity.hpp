@@ -31,3 +31,30 @@ double speedCapacity(const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dyna
                      const Eigen::Ref<const Eigen::VectorXd>& vmax, const Eigen::Vector3d& u);
 
 }  // namespace throwkit::ik
+
+#include <throwkit/robots/kinematics.hpp>
+#include <throwkit/robots/model.hpp>
+
+namespace throwkit::ik
+{
+
+/// Options of ascendSpeedCapacity().
+struct CapacityAscentOptions
+{
+    int iterations = 60;      ///< gradient steps
+    double step = 0.02;       ///< largest joint change per step [rad]
+    double gradientStep = 1e-5;  ///< forward-difference step [rad]
+    int corrections = 3;      ///< damped least-squares corrections of the point after each step
+};
+
+/// Self-motion towards a faster posture: gradient ascent of speedCapacity() along u in the null space of the
+/// point's Jacobian, the point held in place by damped least-squares corrections after each step (the
+/// redundancy-resolution scheme of Liegeois 1977, "Automatic supervisory control of the configuration and
+/// behavior of multibody mechanisms", with the capacity as the objective). Joint limits are respected.
+/// \param[in,out] q full configuration (dim model.nq); only `subset` joints move
+/// \return the capacity reached [m/s] (data holds FK of q on return)
+double ascendSpeedCapacity(const robots::Model& model, robots::Data& data, const robots::JointSubset& subset,
+                           int link, const Eigen::Vector3d& u, Eigen::VectorXd& q,
+                           const CapacityAscentOptions& options = {});
+
+}  // namespace throwkit::ik

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <throwkit/collision/checker.hpp>
+#include <throwkit/ik/capacity.hpp>
 #include <throwkit/ik/tracker.hpp>
 #include <throwkit/planners/ballistics.hpp>
 #include <throwkit/planners/profile.hpp>
@@ -26,6 +27,17 @@ namespace throwkit::planners
 constexpr double kPlateDistance = 0.5 * 60.5 * 0.3048;
 constexpr double kPlateHalfWidth = 0.5 * 17 * 0.0254;  ///< home plate is 17 in wide (MLB rule 2.02)
 
+/// Which point of the release line is drawn from the map (eq. 4 of Lofaro et al. 2012).
+enum class LineAnchor
+{
+    /// The release point: the drawn pose must be able to move the ball at the release speed (its exact speed
+    /// capacity, ik::speedCapacity), and the line is tracked from it backwards to L_d(0) and forwards to the
+    /// end. The default: the hold, where the speed peaks, starts from a pose known to be fast enough.
+    Release,
+    /// L_d(0), as published: the line starts at the drawn pose and is tracked forwards only.
+    Start,
+};
+
 struct ThrowRequest
 {
     /// Either a release velocity (speed, elevation, azimuth) or a target point (world frame).
@@ -41,7 +53,15 @@ struct ThrowRequest
     ReleaseProfileOptions profile;  ///< hold, ball acceleration and jerk along the line, control period
     ik::TrackerOptions ik;
     std::uint64_t seed = 1;
-    int maxDraws = 3000;            ///< L_d(0) draws before giving up (eq. 4 retries)
+    int maxDraws = 3000;            ///< map draws before giving up (eq. 4 retries)
+    LineAnchor anchor = LineAnchor::Release;
+    /// Release anchor: draws whose speed capacity (x velocityMargin) is below capacityFactor x the release speed
+    /// are skipped before tracking.
+    double capacityFactor = 1.0;
+    /// Release anchor: stored poses below capacityPrefilter x the speed are skipped before the posture ascent.
+    double capacityPrefilter = 0.6;
+    /// Release anchor: the self-motion that raises the drawn pose's speed capacity before tracking.
+    ik::CapacityAscentOptions anchorAscent;
     double mapDistance = std::numeric_limits<double>::quiet_NaN();  ///< eq. 6 bound d; NaN = the map's resolution
     /// Keep every joint within velocityMargin x its URDF speed limit while tracking (bounded steps with
     /// saturation in the null space); false = the paper's unbounded Jacobian-transpose steps.
