@@ -16,5 +16,7 @@ void registerCollisionCommands(CLI::App& app);
 void registerSrmCommands(CLI::App& app);
 /// `throw plan`
 void registerThrowCommands(CLI::App& app);
+/// `throw max-speed` (added under the `throw` command by registerThrowCommands).
+void registerMaxSpeedCommand(CLI::App* throwCommand);
 
 }  // namespace throwkit::cli

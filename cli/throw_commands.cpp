@@ -4,6 +4,7 @@
 
 #include <throwkit/collision/checker.hpp>
 #include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/planners/whole_body.hpp>
 #include <throwkit/robots/kinematics.hpp>
 #include <throwkit/srm/cache.hpp>
 
@@ -50,7 +51,8 @@ struct ThrowArgs
     std::string target, group = "right_arm_waist", ee = "ball", srmFile, cacheDir, out, ikMethod = "jt";
     std::string anchor = "release";
     std::uint64_t seed = 1, samples = 1000000;
-    bool step = false, json = false, minSpeedElevation = false, elevationGiven = false;
+    bool step = false, wholeBody = false, keepFailed = false, json = false, minSpeedElevation = false, elevationGiven = false;
+    planners::WholeBodyOptions wb;
     double maxAccel = 60.0, maxJerk = 1500.0, rate = 200.0;
     int maxDraws = 3000;
     std::string logLevel = "warn";
@@ -64,11 +66,12 @@ std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan&
     for (int k = 0; k < model.nq; ++k)
         s << "," << model.qName(k);
     s << "\n";
-    const Eigen::Quaterniond bq(plan.base.rotation);
     for (size_t i = 0; i < plan.q.size(); ++i)
     {
-        s << plan.times[i] << "," << plan.base.translation.x() << "," << plan.base.translation.y() << ","
-          << plan.base.translation.z() << "," << bq.w() << "," << bq.x() << "," << bq.y() << "," << bq.z();
+        const robots::Transform& base = plan.baseAt(i);
+        const Eigen::Quaterniond bq(base.rotation);
+        s << plan.times[i] << "," << base.translation.x() << "," << base.translation.y() << ","
+          << base.translation.z() << "," << bq.w() << "," << bq.x() << "," << bq.y() << "," << bq.z();
         for (int k = 0; k < model.nq; ++k)
             s << "," << plan.q[i][k];
         s << "\n";
@@ -225,6 +228,7 @@ void registerThrowCommands(CLI::App& app)
 {
     auto* thr = app.add_subcommand("throw", "plan throws");
     thr->require_subcommand(1);
+    registerMaxSpeedCommand(thr);
     auto args = std::make_shared<ThrowArgs>();
     auto* plan = thr->add_subcommand("plan", "plan a whole throw: SRM start, JT tracking, OMPL setup, timing, checks");
     addRobotOptions(plan, args->robot);
@@ -238,7 +242,21 @@ void registerThrowCommands(CLI::App& app)
     plan->add_option("--hold", args->hold, "time at the release speed, centred on the release [s] (default 0.1)");
     plan->add_option("--group", args->group, "planning group (default right_arm_waist, the paper's)");
     plan->add_option("--ee", args->ee, "end-effector frame that carries the ball (default ball)");
-    plan->add_flag("--step", args->step, "whole-body throw with a step (needs the whole-body planner)");
+    plan->add_flag("--whole-body", args->wholeBody,
+                   "whole-body throw: the pelvis leans forward over the release (hip pitch, legs solved by the stance), "
+                   "checks on the floating base");
+    plan->add_flag("--step", args->step, "whole-body throw with a forward step of the left foot (implies --whole-body)");
+    plan->add_option("--lean-deg", args->wb.leanForward, "whole-body: forward lean at the end of the throw [deg] (default 0)")
+        ->transform([](std::string v) { return std::to_string(std::stod(v) * M_PI / 180); });
+    plan->add_option("--lean-back-deg", args->wb.leanBack, "whole-body: wind-up lean before the throw [deg] (default 0)")
+        ->transform([](std::string v) { return std::to_string(std::stod(v) * M_PI / 180); });
+    plan->add_option("--lean-duration", args->wb.leanDuration, "whole-body: time of the lean and rise, centred on the release [s] (default 0.35)");
+    plan->add_flag("--keep-failed", args->keepFailed,
+                   "whole-body: write and print the plan even when a check fails (exit 1 still reports it)");
+    plan->add_option("--rise", args->wb.rise, "whole-body: leg drive, pelvis rise over the lean [m] (default 0.08)");
+    plan->add_option("--com-hold", args->wb.comHold,
+                     "whole-body: fraction of the CoM shift the pelvis translation cancels, 0..1 (default 0.6)");
+    plan->add_option("--step-length", args->wb.stepOptions.length, "with --step: step length [m] (default 0.10, seed 002)");
     plan->add_option("--wrist-boost", args->wristBoost, "spring-loaded wrist: speed added along the release [m/s]");
     plan->add_option("--srm", args->srmFile, "sparse reachable map file (default: the cache, built when missing)");
     plan->add_option("--cache-dir", args->cacheDir, "SRM cache folder (default $XDG_CACHE_HOME/throwkit/srm)");
@@ -258,8 +276,9 @@ void registerThrowCommands(CLI::App& app)
     plan->callback([args]() {
         const ThrowArgs& a = *args;
         setOmplLogLevel(a.logLevel);
-        if (a.step)
-            throw InputError("--step: the stepping whole-body throw is not implemented yet (issue 7)");
+        const bool wholeBody = a.wholeBody || a.step;
+        if (wholeBody && !(a.wb.comHold >= 0 && a.wb.comHold <= 1))
+            throw InputError("--com-hold: must lie in [0, 1]");
         planners::ThrowRequest req;
         req.group = a.group;
         req.ee = a.ee;
@@ -344,8 +363,36 @@ void registerThrowCommands(CLI::App& app)
             srmPath = report.path;
             cacheHit = report.cacheHit;
         }
-        const planners::ThrowPlan p = planners::planThrow(model, cm, map, req);
-        const nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
+        planners::WholeBodyPlan wbPlan;
+        if (wholeBody)
+        {
+            planners::WholeBodyOptions wo = a.wb;
+            wo.step = a.step;
+            wo.requireChecks = !a.keepFailed;
+            wbPlan = planners::planWholeBodyThrow(model, cm, map, req, wo);
+        }
+        const planners::ThrowPlan p = wholeBody ? wbPlan.plan : planners::planThrow(model, cm, map, req);
+        nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
+        if (wholeBody)
+        {
+            nlohmann::json contacts = nlohmann::json::array();
+            for (const auto& c : wbPlan.contacts)
+                contacts.push_back(c.both() ? "double" : c.left ? "left" : "right");
+            out["whole_body"] = {{"step", a.step},
+                                 {"step_length", a.step ? a.wb.stepOptions.length : 0.0},
+                                 {"lean_forward_deg", a.wb.leanForward / kDeg},
+                                 {"lean_back_deg", a.wb.leanBack / kDeg},
+                                 {"lean_duration", a.wb.leanDuration},
+                                 {"com_hold", a.wb.comHold},
+                                 {"rise", a.wb.rise},
+                                 {"arm_request", vec(wbPlan.armRequest)},
+                                 {"base_contribution", vec(wbPlan.baseContribution)},
+                                 {"velocity_iterations", wbPlan.velocityIterations},
+                                 {"max_leg_torque_ratio", wbPlan.maxLegTorqueRatio},
+                                 {"max_leg_torque_joint", wbPlan.maxLegTorqueJoint},
+                                 {"contacts", contacts}};
+            out["request"]["whole_body"] = true;
+        }
         if (!a.out.empty())
         {
             std::error_code ec;
@@ -375,6 +422,12 @@ void registerThrowCommands(CLI::App& app)
                         p.checks.maxTorqueJoint.c_str(), p.checks.zmpMinMargin, p.checks.comMinMargin);
             std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
                         p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
+            if (wholeBody)
+                std::printf("whole body: pelvis motion adds (%.3f, %.3f, %.3f) m/s at the ball, the arm (%.3f, %.3f, "
+                            "%.3f) m/s in the pelvis frame; peak leg torque ratio %.3f (%s)\n",
+                            wbPlan.baseContribution.x(), wbPlan.baseContribution.y(), wbPlan.baseContribution.z(),
+                            wbPlan.armRequest.x(), wbPlan.armRequest.y(), wbPlan.armRequest.z(),
+                            wbPlan.maxLegTorqueRatio, wbPlan.maxLegTorqueJoint.c_str());
             if (!a.out.empty())
                 std::printf("wrote %s/{plan.json, trajectory.csv, trajectory.traj}\n", a.out.c_str());
         }

@@ -150,16 +150,7 @@ robots::Transform standingBase(const robots::Model& model)
 Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
                              const std::vector<Eigen::VectorXd>& q, const robots::Transform& base, int eeLink, int i)
 {
-    const int n = static_cast<int>(q.size());
-    const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
-    if (a == b)
-        return Eigen::Vector3d::Zero();
-    robots::Data d(model);
-    robots::forwardKinematics(model, d, q[static_cast<size_t>(a)], base);
-    const Eigen::Vector3d pa = d.linkPose[static_cast<size_t>(eeLink)].translation;
-    robots::forwardKinematics(model, d, q[static_cast<size_t>(b)], base);
-    const Eigen::Vector3d pb = d.linkPose[static_cast<size_t>(eeLink)].translation;
-    return (pb - pa) / (times[static_cast<size_t>(b)] - times[static_cast<size_t>(a)]);
+    return ballVelocity(model, times, q, std::vector<robots::Transform>(q.size(), base), eeLink, i);
 }
 
 PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
@@ -249,6 +240,60 @@ PlanChecks computeChecks(const robots::Model& model, const collision::CollisionM
         c.comMinMargin = std::numeric_limits<double>::quiet_NaN();
     }
     return c;
+}
+
+void finishRelease(const robots::Model& model, const ThrowRequest& req, int ee, int releaseSample, ThrowPlan& plan)
+{
+    const std::vector<robots::Transform> bases =
+        plan.bases.empty() ? std::vector<robots::Transform>(plan.q.size(), plan.base) : plan.bases;
+    robots::Data d2(model);
+    robots::forwardKinematics(model, d2, plan.q[static_cast<size_t>(releaseSample)], plan.baseAt(static_cast<size_t>(releaseSample)));
+    plan.release.sample = releaseSample;
+    plan.release.time = plan.times[static_cast<size_t>(releaseSample)];
+    plan.release.position = d2.linkPose[static_cast<size_t>(ee)].translation;
+    plan.release.velocity = ballVelocity(model, plan.times, plan.q, bases, ee, releaseSample);
+    plan.release.speed = plan.release.velocity.norm();
+    plan.release.elevation = std::atan2(plan.release.velocity.z(), plan.release.velocity.head<2>().norm());
+    plan.release.azimuth = std::atan2(plan.release.velocity.y(), plan.release.velocity.x());
+    plan.boostedVelocity = plan.release.velocity;
+    if (req.wristBoost > 0 && plan.release.speed > 0)
+        plan.boostedVelocity += req.wristBoost * plan.release.velocity.normalized();
+    for (size_t i = 0; i < plan.q.size(); ++i)
+        plan.ballSpeed.push_back(
+            ballVelocity(model, plan.times, plan.q, bases, ee, static_cast<int>(i)).norm());
+    // Flight from the exported release state, down to the target height (or the ground).
+    const double targetZ = req.hasTarget ? req.target.z() : 0.0;
+    plan.flight = fly(plan.release.position, plan.boostedVelocity, targetZ, req.ball);
+    {
+        // The plate: kPlateDistance along the throw's azimuth (or at the target). The ball crosses it when its
+        // path reaches that horizontal distance above the ground, within the plate's half-width.
+        const Eigen::Vector2d dir2 = plan.boostedVelocity.head<2>().normalized();
+        const Eigen::Vector2d plate = req.hasTarget ? Eigen::Vector2d(req.target.head<2>())
+                                                    : Eigen::Vector2d(plan.release.position.head<2>() + kPlateDistance * dir2);
+        plan.plateDistance = (plate - plan.release.position.head<2>()).norm();
+        const Flight toGround = fly(plan.release.position, plan.boostedVelocity, 0.0, req.ball);
+        const Eigen::Vector2d path = toGround.landing.head<2>() - plan.release.position.head<2>();
+        const Eigen::Vector2d toPlate = plate - plan.release.position.head<2>();
+        const double along = toPlate.dot(path.normalized());
+        const double lateral = std::fabs(toPlate.x() * path.normalized().y() - toPlate.y() * path.normalized().x());
+        plan.crossesPlate = toGround.reached && path.norm() >= along && lateral <= kPlateHalfWidth;
+    }
+}
+
+Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
+                             const std::vector<Eigen::VectorXd>& q, const std::vector<robots::Transform>& bases,
+                             int eeLink, int i)
+{
+    const int n = static_cast<int>(q.size());
+    const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
+    if (a == b)
+        return Eigen::Vector3d::Zero();
+    robots::Data d(model);
+    robots::forwardKinematics(model, d, q[static_cast<size_t>(a)], bases[static_cast<size_t>(a)]);
+    const Eigen::Vector3d pa = d.linkPose[static_cast<size_t>(eeLink)].translation;
+    robots::forwardKinematics(model, d, q[static_cast<size_t>(b)], bases[static_cast<size_t>(b)]);
+    const Eigen::Vector3d pb = d.linkPose[static_cast<size_t>(eeLink)].translation;
+    return (pb - pa) / (times[static_cast<size_t>(b)] - times[static_cast<size_t>(a)]);
 }
 
 ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel& cm, const srm::SparseReachableMap& map,
@@ -703,38 +748,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     const int releaseSample = plan.throwStart + releaseIndex;
     plan.checks = computeChecks(model, cm, plan.times, plan.q, plan.base, ee, req.carryBall ? req.ball.mass : 0.0,
                                 releaseSample);
-    robots::Data d2(model);
-    robots::forwardKinematics(model, d2, plan.q[static_cast<size_t>(releaseSample)], plan.base);
-    plan.release.sample = releaseSample;
-    plan.release.time = plan.times[static_cast<size_t>(releaseSample)];
-    plan.release.position = d2.linkPose[static_cast<size_t>(ee)].translation;
-    plan.release.velocity = ballVelocity(model, plan.times, plan.q, plan.base, ee, releaseSample);
-    plan.release.speed = plan.release.velocity.norm();
-    plan.release.elevation = std::atan2(plan.release.velocity.z(), plan.release.velocity.head<2>().norm());
-    plan.release.azimuth = std::atan2(plan.release.velocity.y(), plan.release.velocity.x());
-    plan.boostedVelocity = plan.release.velocity;
-    if (req.wristBoost > 0 && plan.release.speed > 0)
-        plan.boostedVelocity += req.wristBoost * plan.release.velocity.normalized();
-    for (size_t i = 0; i < plan.q.size(); ++i)
-        plan.ballSpeed.push_back(
-            ballVelocity(model, plan.times, plan.q, plan.base, ee, static_cast<int>(i)).norm());
-    // Flight from the exported release state, down to the target height (or the ground).
-    const double targetZ = req.hasTarget ? req.target.z() : 0.0;
-    plan.flight = fly(plan.release.position, plan.boostedVelocity, targetZ, req.ball);
-    {
-        // The plate: kPlateDistance along the throw's azimuth (or at the target). The ball crosses it when its
-        // path reaches that horizontal distance above the ground, within the plate's half-width.
-        const Eigen::Vector2d dir2 = plan.boostedVelocity.head<2>().normalized();
-        const Eigen::Vector2d plate = req.hasTarget ? Eigen::Vector2d(req.target.head<2>())
-                                                    : Eigen::Vector2d(plan.release.position.head<2>() + kPlateDistance * dir2);
-        plan.plateDistance = (plate - plan.release.position.head<2>()).norm();
-        const Flight toGround = fly(plan.release.position, plan.boostedVelocity, 0.0, req.ball);
-        const Eigen::Vector2d path = toGround.landing.head<2>() - plan.release.position.head<2>();
-        const Eigen::Vector2d toPlate = plate - plan.release.position.head<2>();
-        const double along = toPlate.dot(path.normalized());
-        const double lateral = std::fabs(toPlate.x() * path.normalized().y() - toPlate.y() * path.normalized().x());
-        plan.crossesPlate = toGround.reached && path.norm() >= along && lateral <= kPlateHalfWidth;
-    }
+    finishRelease(model, req, ee, releaseSample, plan);
     plan.timingMs["checks"] = msSince(tChecks);
     plan.timingMs["total"] = msSince(tStart);
     return plan;

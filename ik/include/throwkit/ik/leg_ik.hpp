@@ -63,6 +63,8 @@ public:
     const std::array<int, 6>& qIndices() const { return qIndex_; }
     double thigh() const { return a_; }  ///< [m]
     double shank() const { return b_; }  ///< [m]
+    /// Hip point H (where the hip roll and pitch axes meet) in the root frame [m] (closed-form chains only).
+    const Eigen::Vector3d& hipPoint() const { return hip_; }
 
     /// The closed form alone (no limits, no Newton): the six joint values, hip to ankle.
     /// \param[in] pelvis world pose of the root. \param[in] sole world pose of the sole frame.

@@ -116,6 +116,8 @@ struct ThrowPlan
     std::vector<double> times;
     std::vector<Eigen::VectorXd> q;
     robots::Transform base;          ///< world pose of the root link (fixed stance: constant)
+    std::vector<robots::Transform> bases;  ///< per-sample root pose (whole-body plans); empty: `base` throughout
+    const robots::Transform& baseAt(size_t i) const { return bases.empty() ? base : bases[i]; }
     std::vector<std::string> groupJoints;
     // Phases [first sample, last sample].
     int throwStart = 0, throwEnd = 0, holdStart = 0, holdEnd = 0;
@@ -159,5 +161,15 @@ PlanChecks computeChecks(const robots::Model& model, const collision::CollisionM
 /// Ball-frame velocity at sample i by central differences of FK of the samples (world frame).
 Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
                              const std::vector<Eigen::VectorXd>& q, const robots::Transform& base, int eeLink, int i);
+
+/// The same with each sample's own root pose (whole-body plans: the base motion adds to the ball's velocity).
+Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
+                             const std::vector<Eigen::VectorXd>& q, const std::vector<robots::Transform>& bases,
+                             int eeLink, int i);
+
+/// The release state, ball flight and plate crossing of a sampled plan, from its exported samples (plan.times,
+/// plan.q, plan.baseAt(i)): release position and velocity by FK and central differences at releaseSample, the
+/// wrist boost, the ball speed per sample, the flight with req.ball down to the target height or the ground.
+void finishRelease(const robots::Model& model, const ThrowRequest& req, int ee, int releaseSample, ThrowPlan& plan);
 
 }  // namespace throwkit::planners

@@ -1,0 +1,78 @@
+// throwkit::planners -- whole-body throws: the arm-and-waist throw of planThrow() carried by a moving pelvis
+// (torso lean by hip pitch, optionally the walking module's forward step), the legs solved by the stance, and every
+// check recomputed on the floating base (multibody ZMP, leg torques under the documented contact split).
+#pragma once
+
+#include <throwkit/planners/stance.hpp>
+#include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/robots/balance.hpp>
+
+#include <string>
+#include <vector>
+
+namespace throwkit::planners
+{
+
+/// How the pelvis moves during a whole-body throw.
+struct WholeBodyOptions
+{
+    /// Torso lean: the pelvis pitches forward about the line through the hip points (the legs follow by hip pitch)
+    /// by a quintic (rest-to-rest, minimum jerk) from -leanBack to +leanForward over leanDuration, centred on the
+    /// release, so the pitch rate peaks at release at 1.875 (leanForward + leanBack) / leanDuration.
+    /// Default 0: at 45 degrees the Hubo's release points lie ~0.4 m ahead of and only ~0.2 m above the hips, so a
+    /// pitch rate moves the ball mostly across the throw direction (measured; see planners/README.md).
+    double leanForward = 0.0;    ///< [rad]
+    double leanBack = 0.0;       ///< [rad] wind-up, reached during the setup phase
+    double leanDuration = 0.35;  ///< [s]
+    double windUpDuration = 0.8; ///< [s] upright -> wind-up before the lean (shortened to the setup phase)
+    /// Leg drive: the pelvis crouches by `rise` during the wind-up and rises back over the lean (same quintic), so
+    /// the legs add an upward velocity of 1.875 rise / leanDuration at the release.
+    double rise = 0.08;          ///< [m]
+    double returnDuration = 1.0; ///< [s] back to upright after the throw (appended when the plan ends earlier)
+    /// Fraction of the horizontal CoM shift the pelvis translation cancels (0: pure rotation about the hips; 1: the
+    /// CoM stays over its standing position, the hip strategy).
+    double comHold = 0.6;
+    bool step = false;           ///< forward step from the walking module (StepOptions), release at its landing
+    StepOptions stepOptions;
+    double stepReleaseOffset = 0.0;  ///< release time relative to the step's landing [s]
+    bool requireChecks = true;   ///< false: return the plan even when a check fails (diagnostics, figures)
+    int velocityIterations = 4;  ///< fixed-point iterations of the arm's share of the release velocity
+    double speedTolerance = 0.01;  ///< relative release speed error accepted [-]
+    double directionTolerance = 0.5 * 3.14159265358979323846 / 180;  ///< release direction error accepted [rad]
+};
+
+/// A whole-body throw: the plan (q with the legs, one root pose per sample in plan.bases, checks on the floating
+/// base) and how the release velocity splits between the pelvis motion and the arm.
+struct WholeBodyPlan
+{
+    ThrowPlan plan;
+    std::vector<robots::Contacts> contacts;  ///< feet on the ground per sample
+    Eigen::Vector3d armRequest = Eigen::Vector3d::Zero();      ///< velocity asked of the arm, root frame at release
+    Eigen::Vector3d baseContribution = Eigen::Vector3d::Zero(); ///< world release velocity minus the arm's share
+    int velocityIterations = 0;
+    double maxLegTorqueRatio = 0.0;  ///< peak |tau| / effort over the leg joints
+    std::string maxLegTorqueJoint;
+};
+
+/// Plan a whole-body throw (speed mode: req.speed, elevation, azimuth). The arm part is planThrow() with the release
+/// velocity the arm must add to the pelvis motion's contribution at the ball, iterated until the release velocity
+/// recomputed from the exported samples (with the base poses) matches the request.
+/// \throws InputError for a bad request (target mode is not supported for whole-body throws);
+///         InfeasibleError naming the binding limit when the arm plan or a whole-body check fails.
+WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
+                                 const srm::SparseReachableMap& map, const ThrowRequest& request,
+                                 const WholeBodyOptions& options);
+
+/// Every check of plan.json on a floating-base trajectory: self-collision and ground (FK with the base poses),
+/// position limits, velocity ratios over all joints (legs included), torque ratios over all joints with an effort
+/// limit (ContactDynamics: floating-base RNEA, the double-support split, the ball carried until carryUntil), the
+/// multibody ZMP and CoM margins to the support polygon of the feet in contact.
+/// \param[out] legTorqueRatio, legTorqueJoint optional: the peak over the leg joints alone.
+PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::CollisionModel& cm,
+                                  const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
+                                  const std::vector<robots::Transform>& bases,
+                                  const std::vector<robots::Contacts>& contacts, int eeLink, double ballMass,
+                                  int carryUntil, double* legTorqueRatio = nullptr,
+                                  std::string* legTorqueJoint = nullptr);
+
+}  // namespace throwkit::planners
