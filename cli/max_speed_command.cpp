@@ -31,7 +31,7 @@ struct MaxSpeedArgs
     std::string mode = "all", cacheDir, ee = "ball";
     std::uint64_t seed = 1, samples = 1000000;
     int maxDraws = 1000;
-    bool json = false;
+    bool json = false, noStep = false;
 };
 
 /// The map of a group from the cache (built there when missing).
@@ -71,6 +71,7 @@ void registerMaxSpeedCommand(CLI::App* thr)
     ms->add_option("--seed", args->seed, "seed of every random choice (default 1)");
     ms->add_option("--cache-dir", args->cacheDir, "SRM cache folder (default $XDG_CACHE_HOME/throwkit/srm)");
     ms->add_option("--samples", args->samples, "samples of maps built into the cache (default 1000000)");
+    ms->add_flag("--no-step", args->noStep, "whole_body mode without the forward step (leg drive only)");
     ms->add_flag("--json", args->json, "print the result as JSON on stdout");
     ms->callback([args]() {
         const MaxSpeedArgs& a = *args;
@@ -127,44 +128,82 @@ void registerMaxSpeedCommand(CLI::App* thr)
             req.profile.maxAcceleration = a.maxAccel;
             req.profile.maxJerk = a.maxJerk;
             req.maxDraws = a.maxDraws;
-            auto plan = [&](double speed) {
-                planners::ThrowRequest r = req;
-                r.speed = speed;
-                std::cerr << planners::toString(mode) << ": " << speed << " m/s ... " << std::flush;
-                try
-                {
-                    if (mode == planners::ThrowMode::WholeBody)
-                        planners::planWholeBodyThrow(model, cm, map, r, planners::WholeBodyOptions{});
-                    else
-                    {
-                        const planners::ThrowPlan p = planners::planThrow(model, cm, map, r);
-                        if (!p.checks.allPassed())
-                            throw InfeasibleError("a check failed");
-                    }
-                }
-                catch (const InfeasibleError& e)
-                {
-                    std::cerr << "no (" << planners::bindingLimitFromMessage(e.what()) << ")\n";
-                    throw;
-                }
-                std::cerr << "yes\n";
+            // Whole body: the leg drive alone (rise 0.08 m) and, unless --no-step, with the forward step (rise
+            // 0.04 m: the stance knee carries the whole weight in single support); the faster variant is reported.
+            struct Variant
+            {
+                std::string name;
+                planners::WholeBodyOptions options;
             };
-            const planners::MaxSpeedResult res = planners::searchMaxSpeed(plan, so);
-            nlohmann::json tried = nlohmann::json::array();
-            for (const auto& [s, ok] : res.tried)
-                tried.push_back({s, ok});
-            const double seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            jm[planners::toString(mode)] = {
-                {"speed", res.speed},
-                {"binding_limit", res.failedSpeed > 0 ? res.bindingLimit
-                                                      : "none below the --ceiling of " + std::to_string(a.ceiling)},
-                {"failed_speed", res.failedSpeed},
-                {"group", group},
-                {"tried", tried},
-                {"seconds", seconds}};
+            std::vector<Variant> variants{{"", {}}};
+            if (mode == planners::ThrowMode::WholeBody)
+            {
+                variants = {{"leg_drive", {}}};
+                if (!a.noStep)
+                {
+                    planners::WholeBodyOptions step;
+                    step.step = true;
+                    step.rise = 0.04;
+                    variants.push_back({"step", step});
+                }
+            }
+            nlohmann::json entry;
+            double bestSpeed = -1;
+            for (const Variant& var : variants)
+            {
+                auto plan = [&](double speed) {
+                    planners::ThrowRequest r = req;
+                    r.speed = speed;
+                    std::cerr << planners::toString(mode) << (var.name.empty() ? "" : " (" + var.name + ")") << ": "
+                              << speed << " m/s ... " << std::flush;
+                    try
+                    {
+                        if (mode == planners::ThrowMode::WholeBody)
+                            planners::planWholeBodyThrow(model, cm, map, r, var.options);
+                        else
+                        {
+                            const planners::ThrowPlan p = planners::planThrow(model, cm, map, r);
+                            if (!p.checks.allPassed())
+                                throw InfeasibleError("throw at " + std::to_string(speed) +
+                                                      " m/s: " + planners::describeFailedCheck(p.checks));
+                        }
+                    }
+                    catch (const InfeasibleError& e)
+                    {
+                        std::cerr << "no (" << planners::bindingLimitFromMessage(e.what()) << ")\n";
+                        throw;
+                    }
+                    std::cerr << "yes\n";
+                };
+                const planners::MaxSpeedResult res = planners::searchMaxSpeed(plan, so);
+                nlohmann::json tried = nlohmann::json::array();
+                for (const auto& [sp, ok] : res.tried)
+                    tried.push_back({sp, ok});
+                nlohmann::json e = {
+                    {"speed", res.speed},
+                    {"binding_limit", res.failedSpeed > 0 ? res.bindingLimit
+                                                          : "none below the --ceiling of " + std::to_string(a.ceiling)},
+                    {"failed_speed", res.failedSpeed},
+                    {"group", group},
+                    {"tried", tried}};
+                if (!var.name.empty())
+                {
+                    e["variant"] = var.name;
+                    e["step"] = var.options.step;
+                    e["rise"] = var.options.rise;
+                    entry["variants"][var.name] = e;
+                }
+                if (res.speed > bestSpeed)
+                {
+                    bestSpeed = res.speed;
+                    for (const auto& [k, v] : e.items())
+                        entry[k] = v;
+                }
+            }
+            entry["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            jm[planners::toString(mode)] = entry;
             if (!a.json)
-                std::printf("%-10s %.2f m/s  (binding: %s)\n", planners::toString(mode), res.speed,
+                std::printf("%-10s %.2f m/s  (binding: %s)\n", planners::toString(mode), bestSpeed,
                             jm[planners::toString(mode)]["binding_limit"].get<std::string>().c_str());
         }
         out["modes"] = jm;

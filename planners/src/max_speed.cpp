@@ -27,13 +27,13 @@ std::string bindingLimitFromMessage(const std::string& m)
         const size_t b = m.find(" at ", a + key.size());
         const size_t c = m.find(" x its limit", a);
         std::string out = m.substr(a + key.size(), b == std::string::npos ? std::string::npos : b - a - key.size());
-        if (b != std::string::npos && c != std::string::npos)
+        if (b != std::string::npos && c != std::string::npos && out.rfind("balance", 0) != 0)
             out += " (" + m.substr(b + 4, c - b - 4) + " x its limit at the best line found)";
         return out;
     }
     const std::string wb = " m/s: ";
     const size_t w = m.rfind(wb);
-    if (m.rfind("whole-body throw at ", 0) == 0 && w != std::string::npos)
+    if ((m.rfind("whole-body throw at ", 0) == 0 || m.rfind("throw at ", 0) == 0) && w != std::string::npos)
         return m.substr(w + wb.size());
     return m;
 }

@@ -606,7 +606,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
         double ratio = std::max(lc.maxVelocityRatio, lc.maxTorqueRatio);
         std::string why = lc.maxVelocityRatio >= lc.maxTorqueRatio ? "velocity of " + lc.maxVelocityJoint
                                                                     : "torque of " + lc.maxTorqueJoint;
-        if (std::isfinite(lc.zmpMinMargin) && lc.zmpMinMargin < 0)
+        if (req.balanceCheck && std::isfinite(lc.zmpMinMargin) && lc.zmpMinMargin < 0)
         {
             // Express a ZMP excursion as a ratio too: 1 + how far outside, relative to a 0.1 m foot half-length.
             const double zr = 1.0 - lc.zmpMinMargin / 0.1;

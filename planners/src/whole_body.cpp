@@ -8,8 +8,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -60,24 +58,6 @@ std::string fmt(double v, int precision = 2)
     return s.str();
 }
 
-/// The limit a failed check names (the first that fails, in the order of plan.json).
-std::string failedCheck(const PlanChecks& c)
-{
-    if (!c.selfCollisionFree)
-        return "self-collision (" + std::to_string(c.collidingSamples) + " samples)";
-    if (!c.withinPositionLimits)
-        return "position limits";
-    if (c.maxVelocityRatio > 1.0)
-        return "velocity of " + c.maxVelocityJoint + " (" + fmt(c.maxVelocityRatio) + " x its limit)";
-    if (c.maxTorqueRatio > 1.0)
-        return "torque of " + c.maxTorqueJoint + " (" + fmt(c.maxTorqueRatio) + " x its limit)";
-    if (!(c.zmpMinMargin >= 0.0))
-        return "balance (ZMP " + fmt(-c.zmpMinMargin * 1000, 0) + " mm outside the support polygon)";
-    if (!(c.comMinMargin >= 0.0))
-        return "balance (CoM " + fmt(-c.comMinMargin * 1000, 0) + " mm outside the support polygon)";
-    return "";
-}
-
 /// Joints on the paths from the root to the soles.
 std::vector<bool> legMask(const robots::Model& model, const robots::Feet& feet)
 {
@@ -93,6 +73,24 @@ std::vector<bool> legMask(const robots::Model& model, const robots::Feet& feet)
 }
 
 }  // namespace
+
+/// The limit a failed check names (the first that fails, in the order of plan.json).
+std::string describeFailedCheck(const PlanChecks& c)
+{
+    if (!c.selfCollisionFree)
+        return "self-collision (" + std::to_string(c.collidingSamples) + " samples)";
+    if (!c.withinPositionLimits)
+        return "position limits";
+    if (c.maxVelocityRatio > 1.0)
+        return "velocity of " + c.maxVelocityJoint + " (" + fmt(c.maxVelocityRatio) + " x its limit)";
+    if (c.maxTorqueRatio > 1.0)
+        return "torque of " + c.maxTorqueJoint + " (" + fmt(c.maxTorqueRatio) + " x its limit)";
+    if (!(c.zmpMinMargin >= 0.0))
+        return "balance (ZMP " + fmt(-c.zmpMinMargin * 1000, 0) + " mm outside the support polygon)";
+    if (!(c.comMinMargin >= 0.0))
+        return "balance (CoM " + fmt(-c.comMinMargin * 1000, 0) + " mm outside the support polygon)";
+    return "";
+}
 
 PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::CollisionModel& cm,
                                   const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
@@ -242,6 +240,7 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
         // ---- the arm's share, planned on the fixed stance in the pelvis frame ------------------------------
         const Eigen::Vector3d armRoot = Rr.transpose() * armWorld;
         ThrowRequest ra = req;
+        ra.balanceCheck = false;  // balance is checked on the whole-body motion below
         ra.speed = armRoot.norm();
         ra.elevation = std::atan2(armRoot.z(), armRoot.head<2>().norm());
         ra.azimuth = std::atan2(armRoot.y(), armRoot.x());
@@ -361,15 +360,6 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
         const double speedErr = std::fabs(Vw.norm() - V.norm()) / V.norm();
         const double angleErr = std::acos(std::clamp(Vw.normalized().dot(V.normalized()), -1.0, 1.0));
         const double score = speedErr / o.speedTolerance + angleErr / o.directionTolerance;
-        if (std::getenv("THROWKIT_DEBUG_WB"))
-        {
-            robots::forwardKinematics(model, d, p.q[static_cast<size_t>(release)], p.bases[static_cast<size_t>(release)]);
-            const Eigen::Vector3d rel = d.linkPose[static_cast<size_t>(ee)].translation -
-                                        p.bases[static_cast<size_t>(release)].act(hip);
-            std::fprintf(stderr, "wb it %d: arm req %.3f (%.3f %.3f %.3f) world %.3f (%.3f %.3f %.3f) base (%.3f %.3f %.3f) ball-hip (%.3f %.3f %.3f)\n",
-                         it, armRoot.norm(), armRoot.x(), armRoot.y(), armRoot.z(), Vw.norm(), Vw.x(), Vw.y(), Vw.z(),
-                         baseContribution.x(), baseContribution.y(), baseContribution.z(), rel.x(), rel.y(), rel.z());
-        }
         if (score < bestErr)
         {
             bestErr = score;
@@ -398,7 +388,7 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
     p.timingMs["whole_body_checks"] = std::chrono::duration<double, std::milli>(Clock::now() - tChecks).count();
     p.timingMs["total"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (o.requireChecks && !p.checks.allPassed())
-        throw InfeasibleError("whole-body throw at " + fmt(req.speed) + " m/s: " + failedCheck(p.checks));
+        throw InfeasibleError("whole-body throw at " + fmt(req.speed) + " m/s: " + describeFailedCheck(p.checks));
     return best;
 }
 

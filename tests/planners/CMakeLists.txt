@@ -8,6 +8,8 @@ if(THROWKIT_HAVE_THROW_PLANNER)
   set_tests_properties(srm_test_map_for_throws PROPERTIES FIXTURES_SETUP srm_test_map TIMEOUT 600)
   throwkit_add_test(test_throw SOURCES test_throw.cpp LIBS throwkit::planners
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
+  throwkit_add_test(test_whole_body SOURCES test_whole_body.cpp LIBS throwkit::planners
+    PROPERTIES FIXTURES_REQUIRED srm_test_map)
   throwkit_add_test(test_throw_cli SOURCES test_throw_cli.cpp LIBS nlohmann_json::nlohmann_json
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   add_dependencies(test_throw_cli throwkit_cli)

@@ -77,6 +77,9 @@ struct ThrowRequest
     double rateHz = 200.0;          ///< export rate (Hubo-Ach runs at 200 Hz)
     BallModel ball;                 ///< flight after release (drag on by default)
     bool carryBall = true;          ///< the ball's mass loads the hand in the torque check until release
+    /// Reject lines whose fixed-stance ZMP leaves the support polygon. planWholeBodyThrow() turns it off for the
+    /// arm's share: there balance is checked on the whole floating-base motion instead.
+    bool balanceCheck = true;
     double wristBoost = 0.0;        ///< [m/s] spring-loaded wrist adds this along the release direction
 };
 

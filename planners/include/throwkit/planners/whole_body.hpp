@@ -75,4 +75,8 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
                                   int carryUntil, double* legTorqueRatio = nullptr,
                                   std::string* legTorqueJoint = nullptr);
 
+/// The first failing check of plan.json, in words naming the limit ("velocity of RSP (1.20 x its limit)",
+/// "balance (ZMP 12 mm outside the support polygon)", ...); empty when all pass.
+std::string describeFailedCheck(const PlanChecks& checks);
+
 }  // namespace throwkit::planners
