@@ -1,4 +1,5 @@
 #include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/planners/whole_body.hpp>
 
 #include <throwkit/ik/capacity.hpp>
 #include <throwkit/robots/dynamics.hpp>
@@ -157,6 +158,11 @@ PlanChecks computeChecks(const robots::Model& model, const collision::CollisionM
                          const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
                          const robots::Transform& base, int eeLink, double ballMass, int carryUntil)
 {
+    // A biped standing on both feet: the floating-base checks with a constant base (the ZMP is the same as
+    // the fixed-pelvis one; the leg torques come from the double-support split, robots/README.md).
+    if (model.linkIndex("left_sole") > 0 && model.linkIndex("right_sole") > 0)
+        return computeWholeBodyChecks(model, cm, times, q, std::vector<robots::Transform>(q.size(), base),
+                                      std::vector<robots::Contacts>(q.size()), eeLink, ballMass, carryUntil);
     PlanChecks c;
     c.selfCollisionFree = true;
     c.withinPositionLimits = true;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using throwkit::test::runCli;
 
@@ -69,7 +71,11 @@ TEST(ThrowCli, BadInputExitsTwoInfeasibleExitsOne)
         {"throw plan --speed 3 --group nogroup", "unknown planning group", 2},
         {"throw plan --speed 3 --srm /nonexistent.srm", "/nonexistent.srm", 2},
         {"throw plan --speed 3 --ik newton", "--ik", 2},
-        {"throw plan --speed 3 --step", "--step", 2},
+        {"throw plan --speed 3 --step --com-hold 2", "--com-hold", 2},
+        {"throw plan --target 2,0,1 --whole-body --cache-dir " + kCache, "--target", 2},
+        {"throw max-speed --elevation-deg 45 --mode bogus", "--mode", 2},
+        {"throw max-speed --elevation-deg 95", "--elevation-deg", 2},
+        {"throw max-speed", "--elevation-deg", 2},
         {"throw plan --target -5,0,0.8 --cache-dir " + kCache, "behind", 1},
         {"throw plan --speed 12 --max-draws 200 --cache-dir " + kCache, "no throw found", 1},
     };
@@ -80,4 +86,49 @@ TEST(ThrowCli, BadInputExitsTwoInfeasibleExitsOne)
         EXPECT_FALSE(r.crashed) << c.args;
         EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\nstderr: " << r.err;
     }
+}
+
+TEST(ThrowCli, WholeBodyPlanCarriesTheBasePose)
+{
+    const std::string out = std::string(THROWKIT_BINARY_DIR) + "/test-throw-wb-out";
+    std::filesystem::remove_all(out);
+    const auto r = runCli("throw plan --speed 3.0 --elevation-deg 45 --whole-body --seed 1 --cache-dir " + kCache +
+                          " -o " + out + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(plan.contains("whole_body"));
+    EXPECT_TRUE(plan["checks"]["all_passed"].get<bool>());
+    EXPECT_NEAR(plan["release"]["speed"].get<double>(), 3.0, 0.03);
+    const auto joints = plan["checks"]["torque_checked_joints"].get<std::vector<std::string>>();
+    EXPECT_NE(std::find(joints.begin(), joints.end(), "LKN"), joints.end());
+    // trajectory.csv: the base height changes (the legs crouch and drive the pelvis up through the release).
+    std::ifstream csv(out + "/trajectory.csv");
+    std::string line;
+    std::getline(csv, line);
+    double zMin = 1e9, zMax = -1e9;
+    while (std::getline(csv, line))
+    {
+        std::istringstream ss(line);
+        std::string cell;
+        for (int c = 0; c < 4 && std::getline(ss, cell, ','); ++c)
+            if (c == 3)
+            {
+                zMin = std::min(zMin, std::stod(cell));
+                zMax = std::max(zMax, std::stod(cell));
+            }
+    }
+    EXPECT_NEAR(zMax - zMin, 0.08, 0.01);
+}
+
+TEST(ThrowCli, MaxSpeedReportsEachModeWithItsBindingLimit)
+{
+    const auto r = runCli("throw max-speed --elevation-deg 45 --mode waist_arm --resolution 0.5 --max-draws 300 "
+                          "--cache-dir " + kCache + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j["modes"].contains("waist_arm"));
+    const auto& m = j["modes"]["waist_arm"];
+    EXPECT_GT(m["speed"].get<double>(), 1.0);
+    EXPECT_GT(m["failed_speed"].get<double>(), m["speed"].get<double>());
+    EXPECT_FALSE(m["binding_limit"].get<std::string>().empty());
 }
