@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace throwkit::planners
@@ -103,12 +104,16 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
     c.withinPositionLimits = true;
     c.zmpMinMargin = std::numeric_limits<double>::infinity();
     c.comMinMargin = std::numeric_limits<double>::infinity();
-    const robots::Feet feet(model);
-    const std::vector<bool> leg = legMask(model, feet);
+    // A model without soles (an arm on a fixed base) gets the joint torques of the root-held model and no balance.
+    const bool biped = model.linkIndex("left_sole") > 0 && model.linkIndex("right_sole") > 0;
+    const robots::Feet feet = biped ? robots::Feet(model) : robots::Feet();
+    const std::vector<bool> leg = biped ? legMask(model, feet) : std::vector<bool>(static_cast<size_t>(model.nq), false);
     for (int k = 0; k < model.nq; ++k)
         if (model.effortLimits[k] > 0)
             c.torqueJoints.push_back(model.qName(k));
-    robots::ContactDynamics dyn(model, feet);
+    std::unique_ptr<robots::ContactDynamics> dyn;
+    if (biped)
+        dyn = std::make_unique<robots::ContactDynamics>(model, feet);
     robots::BalanceState bs;
     robots::Data kin(model);
     collision::CollisionData cd(cm);
@@ -153,15 +158,20 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
         carried.clear();
         if (i <= carryUntil && ballMass > 0)
             carried.push_back({eeLink, Eigen::Vector3d::Zero(), ballMass});
-        try
+        if (!biped)
+            robots::rneaFloating(model, kin, bm[static_cast<size_t>(i)], v, a, tau, Eigen::Vector3d(0, 0, -9.81), carried);
+        else
         {
-            dyn.compute(kin, bm[static_cast<size_t>(i)], v, a, contacts[static_cast<size_t>(i)], tau, bs, carried);
-        }
-        catch (const InputError&)
-        {
-            // The motion would need the ground to pull (f_z <= 0): no ZMP exists, balance is lost.
-            c.zmpMinMargin = -std::numeric_limits<double>::infinity();
-            continue;
+            try
+            {
+                dyn->compute(kin, bm[static_cast<size_t>(i)], v, a, contacts[static_cast<size_t>(i)], tau, bs, carried);
+            }
+            catch (const InputError&)
+            {
+                // The motion would need the ground to pull (f_z <= 0): no ZMP exists, balance is lost.
+                c.zmpMinMargin = -std::numeric_limits<double>::infinity();
+                continue;
+            }
         }
         for (int k = 0; k < model.nq; ++k)
             if (model.effortLimits[k] > 0)
@@ -178,8 +188,16 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
                     legJoint = model.qName(k);
                 }
             }
-        c.zmpMinMargin = std::min(c.zmpMinMargin, bs.zmpMargin);
-        c.comMinMargin = std::min(c.comMinMargin, bs.comMargin);
+        if (biped)
+        {
+            c.zmpMinMargin = std::min(c.zmpMinMargin, bs.zmpMargin);
+            c.comMinMargin = std::min(c.comMinMargin, bs.comMargin);
+        }
+    }
+    if (!biped)
+    {
+        c.zmpMinMargin = std::numeric_limits<double>::quiet_NaN();
+        c.comMinMargin = std::numeric_limits<double>::quiet_NaN();
     }
     if (legTorqueRatio)
         *legTorqueRatio = legRatio;

@@ -1,5 +1,7 @@
 // The throw planner end to end on the Hubo KHR-4: every check recomputed here from the exported samples,
 // independently of the planner's own bookkeeping.
+#include "hubo_world.hpp"
+
 #include <throwkit/collision/checker.hpp>
 #include <throwkit/planners/setup.hpp>
 #include <throwkit/planners/throw_planner.hpp>
@@ -19,26 +21,8 @@ namespace
 {
 constexpr double kDeg = M_PI / 180;
 
-struct World
-{
-    robots::Model model = robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
-    collision::CollisionModel cm{model};
-    srm::SparseReachableMap map;
-    World()
-    {
-        srm::BuildOptions o;
-        o.group = "right_arm_waist";
-        o.ee = "ball";
-        o.samples = 1000000;
-        map = srm::findOrBuild(model, o, std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache");
-    }
-};
-
-const World& world()
-{
-    static const World w;
-    return w;
-}
+using World = test::HuboWorld;
+const World& world() { return test::huboWorld(); }
 
 planners::ThrowRequest request(double speed, std::uint64_t seed)
 {

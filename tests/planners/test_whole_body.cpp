@@ -1,6 +1,8 @@
 // Whole-body throws end to end on the Hubo: the release velocity recomputed here from the exported samples with
 // their base poses matches the request, the feet stay where the stance puts them, the legs drive the pelvis, and
 // the max-speed search brackets a known threshold.
+#include "hubo_world.hpp"
+
 #include <throwkit/collision/checker.hpp>
 #include <throwkit/planners/max_speed.hpp>
 #include <throwkit/planners/whole_body.hpp>
@@ -19,26 +21,8 @@ namespace
 {
 constexpr double kDeg = M_PI / 180;
 
-struct World
-{
-    robots::Model model = robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
-    collision::CollisionModel cm{model};
-    srm::SparseReachableMap map;
-    World()
-    {
-        srm::BuildOptions o;
-        o.group = "right_arm_waist";
-        o.ee = "ball";
-        o.samples = 1000000;
-        map = srm::findOrBuild(model, o, std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache");
-    }
-};
-
-const World& world()
-{
-    static const World w;
-    return w;
-}
+using World = test::HuboWorld;
+const World& world() { return test::huboWorld(); }
 
 planners::ThrowRequest request(double speed)
 {

@@ -92,8 +92,8 @@ struct PlanChecks
     std::string maxVelocityJoint;
     double maxTorqueRatio = 0.0;     ///< peak |tau| / URDF effort limit over torqueJoints
     std::string maxTorqueJoint;
-    /// Joints whose torque is checked: every joint with an effort limit for a biped (floating-base inverse dynamics,
-    /// legs under the double-support split of robots/README.md); the upper body only for models without soles.
+    /// Joints whose torque is checked: every joint with an effort limit (floating-base inverse dynamics; a biped's
+    /// legs under the double-support split of robots/README.md).
     std::vector<std::string> torqueJoints;
     double zmpMinMargin = 0.0;       ///< signed distance of the ZMP to the support polygon edge [m], > 0 inside
     double comMinMargin = 0.0;       ///< same for the CoM ground projection [m]
@@ -157,8 +157,8 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
 /// the SRDF home pose (identity when the model has no left_sole/right_sole frames).
 robots::Transform standingBase(const robots::Model& model);
 
-/// Compute the checks of a sampled trajectory independently of how it was planned (a biped with left_sole and
-/// right_sole: computeWholeBodyChecks() with the constant base and both feet down).
+/// Compute the checks of a sampled trajectory independently of how it was planned: computeWholeBodyChecks() with
+/// the constant base and, for a biped (left_sole, right_sole), both feet down.
 /// \param carryUntil ball (point mass at `ee`) carried until this sample (-1: never).
 PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
                          const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
