@@ -131,7 +131,7 @@ double ascendSpeedCapacity(const robots::Model& model, robots::Data& data, const
     const Eigen::Vector3d x0 = data.linkPose[static_cast<size_t>(link)].translation;
     double best = evaluate();
     Eigen::VectorXd bestQ = q;
-    for (int it = 0; it < options.iterations; ++it)
+    for (int it = 0; it < options.iterations && best < options.stopAt; ++it)
     {
         const double c0 = evaluate();
         const Eigen::Matrix<double, 3, Eigen::Dynamic> J3 = J.topRows<3>();

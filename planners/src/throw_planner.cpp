@@ -406,18 +406,6 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
                 bestCapacity = std::max(bestCapacity, cap);
                 continue;
             }
-            // Self-motion at the release point towards the fastest posture (the map holds a few of the
-            // redundant arm's postures per cell; the fastest is rarely among them).
-            const auto tAscent = Clock::now();
-            cap = req.velocityMargin * ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, req.anchorAscent);
-            ascentMs += msSince(tAscent);
-            bestCapacity = std::max(bestCapacity, cap);
-            if (cap < req.capacityFactor * speed)
-            {
-                ++failCapacity;
-                continue;
-            }
-            anchorQ = q;
             profile = std::make_unique<ReleaseProfile>(speed, req.profile);
         }
         else
@@ -481,6 +469,23 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
         {
             ++failLine;
             continue;
+        }
+        if (req.anchor == LineAnchor::Release)
+        {
+            // Self-motion at the release point towards the fastest posture (the map holds a few of the
+            // redundant arm's postures per cell; the fastest is rarely among them). After the cheap eq. 6 test,
+            // which depends on the release point only.
+            const auto tAscent = Clock::now();
+            ik::CapacityAscentOptions ao = req.anchorAscent;
+            const double cap = req.velocityMargin * ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, ao);
+            ascentMs += msSince(tAscent);
+            bestCapacity = std::max(bestCapacity, cap);
+            if (cap < req.capacityFactor * speed)
+            {
+                ++failCapacity;
+                continue;
+            }
+            anchorQ = q;
         }
         // Eq. 5: Jacobian-transpose tracking from the stored pose, outwards from the anchor sample in both
         // directions of time (only forwards when the anchor is L_d(0)). Each step stays within the joints'
