@@ -1,11 +1,13 @@
-// End-to-end throw planning with a cached map: ThrowPlan/throwkit plans 3.0 m/s at 45 degrees for seed
-// 1, 2, 3, ... (one seed per iteration; infeasible seeds count as iterations too, counter `failed`).
+// End-to-end throw planning with a cached map: 3.0 m/s at 45 degrees, one seed per repetition (seeds 1..50), so
+// the median aggregate is the median over seeds. ThrowPlan/throwkit draws the release pose (the default anchor);
+// ThrowPlan/paper_order draws L_d(0) as Lofaro et al. 2012 did. Infeasible seeds count too (counter `failed`).
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/loader.hpp>
 #include <throwkit/srm/cache.hpp>
 
 #include <benchmark/benchmark.h>
+#include <ompl/util/Console.h>
 
 #include <cmath>
 
@@ -20,6 +22,7 @@ struct Fixture
     srm::SparseReachableMap map;
     Fixture()
     {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL is chatty at its default level
         srm::BuildOptions o;
         o.group = "right_arm_waist";
         o.ee = "ball";
@@ -28,14 +31,14 @@ struct Fixture
     }
 };
 
-void ThrowPlan_throwkit(benchmark::State& state)
+void planSeeds(benchmark::State& state, planners::LineAnchor anchor, std::uint64_t& seed)
 {
     static const Fixture f;
     planners::ThrowRequest r;
     r.speed = 3.0;
     r.elevation = 45 * M_PI / 180;
-    std::uint64_t seed = 1;
-    double failed = 0, srmIk = 0, ompl = 0, checks = 0, n = 0;
+    r.anchor = anchor;
+    double failed = 0, srmIk = 0, posture = 0, ompl = 0, checks = 0, n = 0;
     for (auto _ : state)
     {
         r.seed = seed++;
@@ -43,6 +46,7 @@ void ThrowPlan_throwkit(benchmark::State& state)
         {
             const planners::ThrowPlan p = planners::planThrow(f.model, f.cm, f.map, r);
             srmIk += p.timingMs.at("srm_start_and_ik");
+            posture += p.timingMs.at("posture");
             ompl += p.timingMs.at("ompl");
             checks += p.timingMs.at("checks");
             n += 1;
@@ -54,10 +58,32 @@ void ThrowPlan_throwkit(benchmark::State& state)
     }
     state.counters["failed"] = failed;
     state.counters["srm_ik_ms"] = n > 0 ? srmIk / n : 0;
+    state.counters["posture_ms"] = n > 0 ? posture / n : 0;
     state.counters["ompl_ms"] = n > 0 ? ompl / n : 0;
     state.counters["checks_ms"] = n > 0 ? checks / n : 0;
 }
+
+void ThrowPlan_throwkit(benchmark::State& state)
+{
+    static std::uint64_t seed = 1;
+    planSeeds(state, planners::LineAnchor::Release, seed);
+}
+
+void ThrowPlan_paperOrder(benchmark::State& state)
+{
+    static std::uint64_t seed = 1;
+    planSeeds(state, planners::LineAnchor::Start, seed);
+}
 }  // namespace
 
-BENCHMARK(ThrowPlan_throwkit)->Name("ThrowPlan/throwkit")->Iterations(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(ThrowPlan_throwkit)
+    ->Name("ThrowPlan/throwkit")
+    ->Iterations(1)
+    ->Repetitions(50)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(ThrowPlan_paperOrder)
+    ->Name("ThrowPlan/paper_order")
+    ->Iterations(1)
+    ->Repetitions(50)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
