@@ -7,7 +7,6 @@
 #include <throwkit/srm/cache.hpp>
 
 #include <benchmark/benchmark.h>
-#include <ompl/util/Console.h>
 
 #include <cmath>
 
@@ -22,7 +21,7 @@ struct Fixture
     srm::SparseReachableMap map;
     Fixture()
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL is chatty at its default level
+        planners::setOmplLogLevel(planners::OmplLogLevel::Warn);  // OMPL is chatty at its default level
         srm::BuildOptions o;
         o.group = "right_arm_waist";
         o.ee = "ball";

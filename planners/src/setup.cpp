@@ -225,4 +225,16 @@ Eigen::VectorXd PathTiming::at(double t) const
     return waypoints_[k] + std::clamp(s, 0.0, 1.0) * (waypoints_[k + 1] - waypoints_[k]);
 }
 
+void setOmplLogLevel(OmplLogLevel level)
+{
+    switch (level)
+    {
+    case OmplLogLevel::Debug: ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG); break;
+    case OmplLogLevel::Info: ompl::msg::setLogLevel(ompl::msg::LOG_INFO); break;
+    case OmplLogLevel::Warn: ompl::msg::setLogLevel(ompl::msg::LOG_WARN); break;
+    case OmplLogLevel::Error: ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); break;
+    case OmplLogLevel::None: ompl::msg::setLogLevel(ompl::msg::LOG_NONE); break;
+    }
+}
+
 }  // namespace throwkit::planners

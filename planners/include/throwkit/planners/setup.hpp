@@ -69,4 +69,15 @@ private:
     double total_ = 0.0;
 };
 
+/// OMPL's console verbosity (process-wide; OMPL's default, info, is chatty).
+enum class OmplLogLevel
+{
+    Debug,
+    Info,
+    Warn,
+    Error,
+    None,
+};
+void setOmplLogLevel(OmplLogLevel level);
+
 }  // namespace throwkit::planners
