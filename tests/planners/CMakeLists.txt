@@ -11,3 +11,7 @@ if(THROWKIT_HAVE_THROW_PLANNER)
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   add_dependencies(test_throw_cli throwkit_cli)
 endif()
+if(THROWKIT_HAVE_THROW_PLANNER)
+  throwkit_add_test(test_throw_long SOURCES test_throw_long.cpp LIBS throwkit::planners LABELS long
+    PROPERTIES FIXTURES_REQUIRED srm_test_map TIMEOUT 3000)
+endif()
