@@ -123,6 +123,13 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
     double legRatio = 0;
     std::string legJoint;
     std::vector<robots::PointMass> carried;
+    auto keepPeak = [&](double r, int k, double& peak, std::string& joint) {
+        if (r > peak)
+        {
+            peak = r;
+            joint = model.qName(k);
+        }
+    };
     for (int i = 0; i < n; ++i)
     {
         const Eigen::VectorXd& qi = q[static_cast<size_t>(i)];
@@ -147,14 +154,7 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
             a.setZero();
         for (int k = 0; k < model.nq; ++k)
             if (model.velocityLimits[k] > 0)
-            {
-                const double r = std::fabs(v[k]) / model.velocityLimits[k];
-                if (r > c.maxVelocityRatio)
-                {
-                    c.maxVelocityRatio = r;
-                    c.maxVelocityJoint = model.qName(k);
-                }
-            }
+                keepPeak(std::fabs(v[k]) / model.velocityLimits[k], k, c.maxVelocityRatio, c.maxVelocityJoint);
         carried.clear();
         if (i <= carryUntil && ballMass > 0)
             carried.push_back({eeLink, Eigen::Vector3d::Zero(), ballMass});
@@ -177,16 +177,9 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
             if (model.effortLimits[k] > 0)
             {
                 const double r = std::fabs(tau[k]) / model.effortLimits[k];
-                if (r > c.maxTorqueRatio)
-                {
-                    c.maxTorqueRatio = r;
-                    c.maxTorqueJoint = model.qName(k);
-                }
-                if (leg[static_cast<size_t>(k)] && r > legRatio)
-                {
-                    legRatio = r;
-                    legJoint = model.qName(k);
-                }
+                keepPeak(r, k, c.maxTorqueRatio, c.maxTorqueJoint);
+                if (leg[static_cast<size_t>(k)])
+                    keepPeak(r, k, legRatio, legJoint);
             }
         if (biped)
         {

@@ -1,4 +1,6 @@
 // Long seed sweeps of the throw planner (ctest label `long`: ./test.sh --long).
+#include "hubo_world.hpp"
+
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/loader.hpp>
@@ -16,20 +18,7 @@ namespace
 {
 constexpr double kDeg = M_PI / 180;
 
-struct World
-{
-    robots::Model model = robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
-    collision::CollisionModel cm{model};
-    srm::SparseReachableMap map;
-    World()
-    {
-        srm::BuildOptions o;
-        o.group = "right_arm_waist";
-        o.ee = "ball";
-        o.samples = 1000000;
-        map = srm::findOrBuild(model, o, std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache");
-    }
-};
+using World = test::HuboWorld;
 
 planners::ThrowRequest request(double speed, std::uint64_t seed)
 {
