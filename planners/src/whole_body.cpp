@@ -224,7 +224,25 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
     if (o.step)
     {
         stance = planSteppingStance(model, wb, home, o.stepOptions);
-        stanceRelease = std::clamp(stance.singleSupportEnd + o.stepReleaseOffset, 0.0, stance.samples.back().t);
+        if (std::isfinite(o.stepReleaseOffset))
+            stanceRelease = std::clamp(stance.singleSupportEnd + o.stepReleaseOffset, 0.0, stance.samples.back().t);
+        else
+        {
+            // The best moment of the step: the largest pelvis velocity along the release direction.
+            const Eigen::Vector3d u = releaseDirection(req.elevation, req.azimuth);
+            double bestAlong = -std::numeric_limits<double>::infinity();
+            for (size_t k = 1; k + 1 < stance.samples.size(); ++k)
+            {
+                const double along = u.dot(stance.samples[k + 1].pelvis.translation -
+                                           stance.samples[k - 1].pelvis.translation) *
+                                     (0.5 * o.stepOptions.rateHz);
+                if (along > bestAlong)
+                {
+                    bestAlong = along;
+                    stanceRelease = stance.samples[k].t;
+                }
+            }
+        }
     }
     const double dt = 1.0 / req.rateHz;
     const Eigen::Vector3d V = req.speed * releaseDirection(req.elevation, req.azimuth);

@@ -7,6 +7,7 @@
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/balance.hpp>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,9 @@ struct WholeBodyOptions
     double comHold = 0.6;
     bool step = false;           ///< forward step from the walking module (StepOptions), release at its landing
     StepOptions stepOptions;
-    double stepReleaseOffset = 0.0;  ///< release time relative to the step's landing [s]
+    /// Release time relative to the step's landing [s]; NaN (default): the instant of the step whose pelvis velocity
+    /// has the largest component along the requested release direction (the best moment of the step).
+    double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();
     bool requireChecks = true;   ///< false: return the plan even when a check fails (diagnostics, figures)
     int velocityIterations = 4;  ///< fixed-point iterations of the arm's share of the release velocity
     double speedTolerance = 0.01;  ///< relative release speed error accepted [-]
