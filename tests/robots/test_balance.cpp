@@ -271,3 +271,31 @@ TEST(Balance, SingleSupportPutsEverythingOnTheStanceFoot)
     EXPECT_EQ(fl.leftShare, 1.0);
     EXPECT_THROW(splitContactWrench(w, L, R, Contacts{false, false}), throwkit::InputError);
 }
+
+TEST(Balance, SplitFollowsTheZmpAlongTheLineBetweenTheSoles)
+{
+    // Soles at aL = (0, 0.1), aR = (0.2, -0.1) (a staggered stance). A 400 N vertical force whose ZMP lies a quarter
+    // of the way from aR to aL, shifted 0.03 m off the line: alpha = 0.25, each centre of pressure is its sole
+    // centre shifted by the same offset, and the force-weighted mean of the two is the ZMP.
+    const Eigen::Vector3d L(0.0, 0.1, 0.0), R(0.2, -0.1, 0.0);
+    const Eigen::Vector2d along = R.head<2>() + 0.25 * (L - R).head<2>();
+    const Eigen::Vector2d normal = Eigen::Vector2d(1, 1).normalized();  // perpendicular to aL - aR = (-0.2, 0.2)
+    const Eigen::Vector2d p = along + 0.03 * normal;
+    Wrench w;
+    const double fz = 400;
+    w << 0, 0, fz, p.y() * fz, -p.x() * fz, 2.0;  // n_O = p x f (+ a vertical moment)
+    ASSERT_LT((zeroMomentPoint(w) - p).norm(), 1e-15);
+    const FootWrenches fw = splitContactWrench(w, L, R, Contacts{});
+    EXPECT_NEAR(fw.leftShare, 0.25, 1e-12);
+    EXPECT_NEAR(fw.wrench[0][2], 100.0, 1e-9);
+    EXPECT_NEAR(fw.wrench[1][2], 300.0, 1e-9);
+    EXPECT_LT((fw.cop[0] - (L.head<2>() + 0.03 * normal)).norm(), 1e-12);
+    EXPECT_LT((fw.cop[1] - (R.head<2>() + 0.03 * normal)).norm(), 1e-12);
+    // Vertical moment shared like the force.
+    const Eigen::Vector3d cl(fw.cop[0].x(), fw.cop[0].y(), 0), cr(fw.cop[1].x(), fw.cop[1].y(), 0);
+    const Eigen::Vector3d nl = Eigen::Vector3d(fw.wrench[0].tail<3>()) - (cl - L).cross(Eigen::Vector3d(fw.wrench[0].head<3>()));
+    const Eigen::Vector3d nr = Eigen::Vector3d(fw.wrench[1].tail<3>()) - (cr - R).cross(Eigen::Vector3d(fw.wrench[1].head<3>()));
+    EXPECT_NEAR(nl.z(), 0.5, 1e-12);
+    EXPECT_NEAR(nr.z(), 1.5, 1e-12);
+    EXPECT_LT(nl.head<2>().norm() + nr.head<2>().norm(), 1e-12);  // no horizontal moment about a centre of pressure
+}
