@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace throwkit;
@@ -140,6 +141,8 @@ TEST(LegIk, HuboRandomReachablePosesRoundTrip)
             }
         }
     }
+    std::printf("leg IK: %d poses, closed-form seed within %.2f mm, at most %d Newton iterations\n", kept,
+                worstSeed * 1e3, maxIterations);
     EXPECT_GT(kept, 400);
     EXPECT_LT(worstSeed, 3e-3);
     EXPECT_LE(maxIterations, 6);
