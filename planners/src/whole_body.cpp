@@ -199,9 +199,10 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
     return c;
 }
 
-WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
-                                 const srm::SparseReachableMap& map, const ThrowRequest& req,
-                                 const WholeBodyOptions& o)
+namespace
+{
+WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionModel& cm,
+                       const srm::SparseReachableMap& map, const ThrowRequest& req, const WholeBodyOptions& o)
 {
     const auto t0 = Clock::now();
     if (req.hasTarget)
@@ -419,6 +420,33 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
     if (o.requireChecks && !p.checks.allPassed())
         throw InfeasibleError("whole-body throw at " + fmt(req.speed) + " m/s: " + describeFailedCheck(p.checks));
     return best;
+}
+}  // namespace
+
+WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
+                                 const srm::SparseReachableMap& map, const ThrowRequest& req,
+                                 const WholeBodyOptions& o)
+{
+    // Replan with the next seeds when a plan fails (another arm line, another release posture); the first
+    // failure's reason is the one reported.
+    std::string firstFailure;
+    for (int k = 0; k <= std::max(0, o.replans); ++k)
+    {
+        ThrowRequest r = req;
+        r.seed = req.seed + static_cast<std::uint64_t>(k);
+        try
+        {
+            WholeBodyPlan p = planOnce(model, cm, map, r, o);
+            p.plan.seed = r.seed;
+            return p;
+        }
+        catch (const InfeasibleError& e)
+        {
+            if (firstFailure.empty())
+                firstFailure = e.what();
+        }
+    }
+    throw InfeasibleError(firstFailure);
 }
 
 }  // namespace throwkit::planners

@@ -38,6 +38,7 @@ struct WholeBodyOptions
     /// Release time relative to the step's landing [s]; NaN (default): the instant of the step whose pelvis velocity
     /// has the largest component along the requested release direction (the best moment of the step).
     double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();
+    int replans = 2;             ///< further attempts with seeds seed+1, seed+2, ... when a plan fails
     bool requireChecks = true;   ///< false: return the plan even when a check fails (diagnostics, figures)
     int velocityIterations = 4;  ///< fixed-point iterations of the arm's share of the release velocity
     double speedTolerance = 0.01;  ///< relative release speed error accepted [-]
@@ -59,7 +60,8 @@ struct WholeBodyPlan
 
 /// Plan a whole-body throw (speed mode: req.speed, elevation, azimuth). The arm part is planThrow() with the release
 /// velocity the arm must add to the pelvis motion's contribution at the ball, iterated until the release velocity
-/// recomputed from the exported samples (with the base poses) matches the request.
+/// recomputed from the exported samples (with the base poses) matches the request. A failed attempt is replanned
+/// with the next seeds (options.replans); plan.seed says which seed succeeded.
 /// \throws InputError for a bad request (target mode is not supported for whole-body throws);
 ///         InfeasibleError naming the binding limit when the arm plan or a whole-body check fails.
 WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
