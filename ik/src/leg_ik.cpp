@@ -150,9 +150,14 @@ LegIkResult LegIk::newton(const Transform& pelvis, const Transform& sole, Eigen:
     const robots::Model& model = *model_;
     LegIkResult res;
     res.analyticSeed = analyticSeed;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 6);
-    Vector6d e;
-    const Eigen::VectorXd q0 = q;
+    Eigen::Matrix<double, 6, 6> J;  // fixed size: nothing allocates per solve
+    Vector6d e, q0;
+    for (int k = 0; k < 6; ++k)
+        q0[k] = q[qIndex_[static_cast<size_t>(k)]];
+    auto restore = [&]() {
+        for (int k = 0; k < 6; ++k)
+            q[qIndex_[static_cast<size_t>(k)]] = q0[k];
+    };
     auto error = [&]() {
         const Transform& T = robots::forwardKinematics(model, data, chain_, q, pelvis);
         e.head<3>() = sole.translation - T.translation;
@@ -180,7 +185,7 @@ LegIkResult LegIk::newton(const Transform& pelvis, const Transform& sole, Eigen:
     if (!(res.positionError <= opt.acceptance && res.rotationError <= opt.acceptance))
     {
         const double pe = res.positionError, re = res.rotationError;
-        q = q0;
+        restore();
         throw InfeasibleError("leg IK: '" + soleName_ + "' not reached (residual " + mm(pe) + ", " +
                               std::to_string(re) + " rad after " + std::to_string(opt.maxIterations) +
                               " Newton steps): out of reach or singular");
@@ -198,7 +203,7 @@ LegIkResult LegIk::newton(const Transform& pelvis, const Transform& sole, Eigen:
             std::ostringstream s;
             s << "leg IK: '" << soleName_ << "' needs " << model.qName(i) << " = " << q[i] << " rad, outside its limits ["
               << model.lowerLimits[i] << ", " << model.upperLimits[i] << "]";
-            q = q0;
+            restore();
             throw InfeasibleError(s.str());
         }
         q[i] = std::clamp(q[i], model.lowerLimits[i], model.upperLimits[i]);
@@ -213,16 +218,20 @@ LegIkResult LegIk::solve(const Transform& pelvis, const Transform& sole, Eigen::
     if (!closedForm_)
         return newton(pelvis, sole, q, data, options, false);
     const Vector6d seed = closedForm(pelvis, sole);
-    const Eigen::VectorXd q0 = q;
+    Vector6d q0;
     for (int k = 0; k < 6; ++k)
+    {
+        q0[k] = q[qIndex_[static_cast<size_t>(k)]];
         q[qIndex_[static_cast<size_t>(k)]] = seed[k];
+    }
     try
     {
         return newton(pelvis, sole, q, data, options, true);
     }
     catch (const InfeasibleError&)
     {
-        q = q0;
+        for (int k = 0; k < 6; ++k)
+            q[qIndex_[static_cast<size_t>(k)]] = q0[k];
         throw;
     }
 }
