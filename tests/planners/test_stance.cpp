@@ -156,3 +156,89 @@ TEST(Stance, BadStepLengthIsAnInputError)
     o.length = -0.1;
     EXPECT_THROW(planSteppingStance(m, wb, m.homeConfiguration(), o), InputError);
 }
+
+TEST(Stance, LegTorquesUnderTheSplitBalanceTheEnergyOfAFeetFixedMotion)
+{
+    // Double support, soles fixed, the pelvis sways, bobs and pitches while the arms move: the ground does no work
+    // (the feet do not move), so the joint power of all torques -- legs under the contact split -- integrated over the
+    // motion equals the change of kinetic plus potential energy (energies from Jacobian velocities, no RNEA).
+    const Model& m = hubo();
+    const ik::WholeBodyIk wb(m);
+    const StandingStance st = standingStance(m, m.homeConfiguration());
+    const int rsp = m.qIndex("RSP"), reb = m.qIndex("REB"), wst = m.qIndex("WST"), lsp = m.qIndex("LSP");
+    Data d(m);
+    auto pelvisAt = [&](double t) {
+        Transform T = st.pelvis;
+        T.translation += Eigen::Vector3d(0.03 * std::sin(3 * t), 0.04 * std::sin(2 * t), 0.02 * std::cos(4 * t) - 0.02);
+        T.rotation = Eigen::AngleAxisd(0.1 * std::sin(2 * t), Eigen::Vector3d::UnitY()).toRotationMatrix();
+        return T;
+    };
+    auto baseAt = [&](double t) {
+        BaseMotion b;
+        b.linearVelocity = Eigen::Vector3d(0.09 * std::cos(3 * t), 0.08 * std::cos(2 * t), -0.08 * std::sin(4 * t));
+        b.linearAcceleration = Eigen::Vector3d(-0.27 * std::sin(3 * t), -0.16 * std::sin(2 * t), -0.32 * std::cos(4 * t));
+        b.angularVelocity = Eigen::Vector3d(0, 0.2 * std::cos(2 * t), 0);
+        b.angularAcceleration = Eigen::Vector3d(0, -0.4 * std::sin(2 * t), 0);
+        return b;
+    };
+    auto qAt = [&](double t) {
+        Eigen::VectorXd q = m.homeConfiguration();
+        q[rsp] += 0.4 * std::sin(2.5 * t);
+        q[reb] += 0.3 * std::sin(3 * t + 0.5);
+        q[lsp] += 0.3 * std::sin(2 * t);
+        q[wst] += 0.4 * std::sin(1.5 * t);
+        wb.solve(pelvisAt(t), st.leftSole, st.rightSole, q, d);
+        return q;
+    };
+    const JointSubset all = JointSubset::all(m);
+    Eigen::MatrixXd J(6, m.nq);
+    auto energy = [&](double t, const Eigen::VectorXd& qd) {
+        const Transform T = pelvisAt(t);
+        const BaseMotion b = baseAt(t);
+        forwardKinematics(m, d, qAt(t), T);
+        double E = 0;
+        for (size_t l = 0; l < m.links.size(); ++l)
+        {
+            const Link& L = m.links[l];
+            const Eigen::Vector3d c = d.linkPose[l].act(L.com);
+            Eigen::Vector3d v = b.linearVelocity + b.angularVelocity.cross(c - T.translation), w = b.angularVelocity;
+            if (l > 0)
+            {
+                computeJacobian(m, d, static_cast<int>(l), all, J, L.com);
+                v += J.topRows<3>() * qd;
+                w += J.bottomRows<3>() * qd;
+            }
+            const Eigen::Matrix3d I = d.linkPose[l].rotation * L.inertia * d.linkPose[l].rotation.transpose();
+            E += 0.5 * L.mass * v.squaredNorm() + 0.5 * w.dot(I * w) + L.mass * 9.81 * c.z();
+        }
+        return E;
+    };
+    ContactDynamics cd(m, Feet(m));
+    BalanceState bs;
+    Eigen::VectorXd tau(m.nq);
+    const double T = 1.0, h = 1e-4;
+    const int N = 400;
+    double work = 0;
+    auto rates = [&](double t, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {
+        const Eigen::VectorXd a = qAt(t - h), b = qAt(t), c = qAt(t + h);
+        qd = (c - a) / (2 * h);
+        qdd = (c - 2 * b + a) / (h * h);
+    };
+    Eigen::VectorXd qd, qdd;
+    for (int i = 0; i <= N; ++i)
+    {
+        const double t = T * i / N;
+        rates(t, qd, qdd);
+        forwardKinematics(m, d, qAt(t), pelvisAt(t));
+        cd.compute(d, baseAt(t), qd, qdd, Contacts{}, tau, bs);
+        work += (i == 0 || i == N ? 1 : (i % 2 ? 4 : 2)) * tau.dot(qd);
+    }
+    work *= T / N / 3;
+    Eigen::VectorXd qd0, qd1, dummy;
+    rates(0, qd0, dummy);
+    rates(T, qd1, dummy);
+    const double dE = energy(T, qd1) - energy(0, qd0);
+    std::printf("feet-fixed motion: joint work %.6f J, energy change %.6f J\n", work, dE);
+    EXPECT_NEAR(work, dE, 1e-5 * std::max(1.0, std::fabs(dE)));  // measured agreement ~1e-7
+    EXPECT_GT(std::fabs(dE), 0.1);  // the motion does change the energy
+}
