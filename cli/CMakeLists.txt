@@ -13,6 +13,14 @@ foreach(pair "walking;walk_command.cpp;THROWKIT_HAVE_WALKING"
     list(APPEND THROWKIT_CLI_LIBS throwkit::${lib})
   endif()
 endforeach()
+# The input-file parsers (--joints-file, collision case file, walking plan) as a library of their own, so the
+# fuzz targets (tests/fuzz/) call the code the commands run.
+add_library(throwkit_cli_inputs STATIC input_files.cpp)
+target_include_directories(throwkit_cli_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(throwkit_cli_inputs PUBLIC $<$<TARGET_EXISTS:walking>:THROWKIT_HAVE_WALKING>)
+target_link_libraries(throwkit_cli_inputs PUBLIC throwkit::robots nlohmann_json::nlohmann_json
+  $<$<TARGET_EXISTS:walking>:throwkit::walking> PRIVATE throwkit_warnings)
+
 add_executable(throwkit_cli ${THROWKIT_CLI_SOURCES})
 set_target_properties(throwkit_cli PROPERTIES OUTPUT_NAME throwkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(throwkit_cli PRIVATE ${THROWKIT_CLI_DEFS} THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,6 +29,6 @@ if(THROWKIT_HAVE_THROW_PLANNER)
   target_include_directories(throwkit_cli SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(throwkit_cli PRIVATE ${OMPL_LIBRARIES})
 endif()
-target_link_libraries(throwkit_cli PRIVATE throwkit::robots ${THROWKIT_CLI_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(throwkit_cli PRIVATE throwkit::robots throwkit_cli_inputs ${THROWKIT_CLI_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json
   throwkit_warnings)
 install(TARGETS throwkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,7 @@
 // listed on stdout), since a failing case is a result, not bad input.
 #include "commands.hpp"
 #include "common.hpp"
+#include "input_files.hpp"
 
 #include <throwkit/collision/acm.hpp>
 #include <throwkit/collision/checker.hpp>
@@ -112,25 +113,6 @@ std::pair<std::string, std::string> parseLinkPair(const std::string& text, const
 }
 
 /// Apply {"NAME": value} to q (through the shared parser, so the messages and rules are the same as --joints).
-void applyJointObject(const robots::Model& model, const nlohmann::json& j, Eigen::VectorXd& q,
-                      const std::string& where)
-{
-    if (!j.is_object())
-        throw InputError(where + ": \"joints\" must be an object {\"NAME\": value}");
-    std::string text;
-    for (auto it = j.begin(); it != j.end(); ++it)
-    {
-        if (!it.value().is_number())
-            throw InputError(where + ": value of joint '" + it.key() + "' is not a number");
-        std::ostringstream ss;
-        ss.precision(17);
-        ss << it.key() << "=" << it.value().get<double>();
-        text += (text.empty() ? "" : ",") + ss.str();
-    }
-    if (!text.empty())
-        robots::parseJointAssignments(model, text, q, where);
-}
-
 // ---------------------------------------------------------------------------------------------------------
 
 struct CollideArgs
@@ -328,29 +310,14 @@ struct RegressArgs
     bool json = false;
 };
 
-void runRegress(const RegressArgs& args)
+int runRegress(const RegressArgs& args)
 {
-    std::ifstream in(args.file);
-    if (!in)
-        throw InputError("cannot read case file '" + args.file + "'");
-    nlohmann::json doc;
-    try
-    {
-        in >> doc;
-    }
-    catch (const std::exception& e)
-    {
-        throw InputError("case file '" + args.file + "': malformed JSON: " + e.what());
-    }
-    if (!doc.is_object() || !doc.contains("cases") || !doc["cases"].is_array())
-        throw InputError("case file '" + args.file + "': expected {\"robot\": ..., \"cases\": [...]}");
-
+    // Parse and check the whole file first, so a malformed case stops the run before any case is reported.
+    const CollisionCaseFile doc = parseCollisionCaseFile(readTextFile(args.file, "case file"), args.file);
     RobotOptions ro = args.robot;
-    if (ro.robot.empty() && doc.contains("robot") && !doc["robot"].is_null())
+    if (ro.robot.empty() && !doc.robot.empty())
     {
-        if (!doc["robot"].is_string())
-            throw InputError("case file '" + args.file + "': \"robot\" must be a path or null");
-        fs::path p = doc["robot"].get<std::string>();
+        fs::path p = doc.robot;
         if (p.is_relative())
         {
             const fs::path besideFile = fs::path(args.file).parent_path() / p;
@@ -360,7 +327,18 @@ void runRegress(const RegressArgs& args)
         }
         ro.robot = p.string();
     }
-    const robots::Model model = loadRobot(ro);
+    const robots::Model model = [&] {
+        if (!args.robot.robot.empty() || doc.robot.empty())
+            return loadRobot(ro);
+        try
+        {
+            return loadRobot(ro);
+        }
+        catch (const InputError& e)
+        {
+            throw InputError("case file '" + args.file + "': \"robot\": " + e.what());
+        }
+    }();
     robots::Data kin(model);
 
     // One checker per distinct (padding, ground) option set.
@@ -381,63 +359,34 @@ void runRegress(const RegressArgs& args)
     nlohmann::json failed = nlohmann::json::array();
     nlohmann::json results = nlohmann::json::array();
     int passed = 0;
-    std::set<std::string> names;
-    const auto& cases = doc["cases"];
+    const auto& cases = doc.cases;
     Progress progress("collision regress");
     for (size_t i = 0; i < cases.size(); ++i)
     {
-        const auto& c = cases[i];
-        std::string where = "case file '" + args.file + "' case " + std::to_string(i);
-        if (!c.is_object() || !c.contains("name") || !c["name"].is_string())
-            throw InputError(where + ": every case needs a \"name\" string");
-        const std::string name = c["name"].get<std::string>();
-        where += " ('" + name + "')";
-        if (!names.insert(name).second)
-            throw InputError(where + ": the name is used twice");
-        if (!c.contains("collision") || !c["collision"].is_boolean())
-            throw InputError(where + ": \"collision\" must be true or false");
-        const bool expect = c["collision"].get<bool>();
-        double padding = 0.0;
-        bool ground = true;
-        if (c.contains("padding"))
-        {
-            if (!c["padding"].is_number())
-                throw InputError(where + ": \"padding\" must be a number of metres");
-            padding = c["padding"].get<double>();
-        }
-        if (c.contains("ground"))
-        {
-            if (!c["ground"].is_boolean())
-                throw InputError(where + ": \"ground\" must be true or false");
-            ground = c["ground"].get<bool>();
-        }
-        auto [cm, cd] = checker(padding, ground);
+        const CollisionCase& c = cases[i];
+        const std::string& name = c.name;
+        const std::string& where = c.where;
+        const bool expect = c.collision;
+        const bool ground = c.ground;
+        auto [cm, cd] = checker(c.padding, c.ground);
         Eigen::VectorXd q = model.homeConfiguration();
-        if (c.contains("joints"))
-            applyJointObject(model, c["joints"], q, where);
+        robots::assignJointValues(model, c.joints, q, where + ": \"joints\"");
 
         std::vector<BodyPair> expected;
-        const bool havePairs = c.contains("pairs") && !c["pairs"].is_null();
-        if (havePairs)
+        const bool havePairs = c.havePairs;
+        for (const auto& [na, nb] : c.pairs)
         {
-            if (!c["pairs"].is_array())
-                throw InputError(where + ": \"pairs\" must be [[a, b], ...]");
-            for (const auto& p : c["pairs"])
-            {
-                if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string())
-                    throw InputError(where + ": each pair must be [\"linkA\", \"linkB\"]");
-                int a = cm->bodyIndex(p[0].get<std::string>()), b = cm->bodyIndex(p[1].get<std::string>());
-                for (const auto& [n, idx] : {std::pair<std::string, int>{p[0], a}, {p[1], b}})
-                    if (idx < 0)
-                        throw InputError(where + ": pair names '" + n + "', which is neither a link nor " +
-                                         (ground ? "\"ground\"" : "a body (the ground is off in this case)"));
-                if (a > b)
-                    std::swap(a, b);
-                expected.push_back({a, b});
-            }
-            std::sort(expected.begin(), expected.end());
-            expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+            int a = cm->bodyIndex(na), b = cm->bodyIndex(nb);
+            for (const auto& [n, idx] : {std::pair<std::string, int>{na, a}, {nb, b}})
+                if (idx < 0)
+                    throw InputError(where + ": pair names '" + n + "', which is neither a link nor " +
+                                     (ground ? "\"ground\"" : "a body (the ground is off in this case)"));
+            if (a > b)
+                std::swap(a, b);
+            expected.push_back({a, b});
         }
+        std::sort(expected.begin(), expected.end());
+        expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
 
         robots::forwardKinematics(model, kin, q);
         std::vector<BodyPair> got;
@@ -514,10 +463,9 @@ void runRegress(const RegressArgs& args)
         // A failing case is a result, not bad input: exit 1 (main's error mapping would call it "infeasible").
         std::cerr << "error: " << failed.size() << " of " << total << " collision cases failed: " << failed.dump()
                   << "\n";
-        std::fflush(stdout);
-        std::cout.flush();
-        std::exit(1);
+        return 1;
     }
+    return 0;
 }
 
 }  // namespace
@@ -566,7 +514,10 @@ void registerCollisionCommands(CLI::App& app)
     regress->add_option("file", regressArgs->file, "case file {\"robot\", \"cases\": [{name, joints, collision, pairs}]}")
         ->required();
     regress->add_flag("--json", regressArgs->json, "print one JSON object on stdout");
-    regress->callback([regressArgs]() { runRegress(*regressArgs); });
+    regress->callback([regressArgs]() {
+        if (runRegress(*regressArgs) != 0)
+            throw CommandFailed{1};
+    });
 }
 
 }  // namespace throwkit::cli

@@ -1,4 +1,5 @@
 #include "common.hpp"
+#include "input_files.hpp"
 
 #include <throwkit/robots/loader.hpp>
 
@@ -53,33 +54,9 @@ Eigen::VectorXd jointsFromOptions(const robots::Model& model, const RobotOptions
     Eigen::VectorXd q = model.homeConfiguration();
     if (!options.jointsFile.empty())
     {
-        std::ifstream in(options.jointsFile);
-        if (!in)
-            throw InputError("--joints-file: cannot read '" + options.jointsFile + "'");
-        nlohmann::json j;
-        try
-        {
-            in >> j;
-        }
-        catch (const std::exception& e)
-        {
-            throw InputError("--joints-file '" + options.jointsFile + "': malformed JSON: " + e.what());
-        }
-        if (!j.is_object())
-            throw InputError("--joints-file '" + options.jointsFile + "': expected an object {\"NAME\": value}");
-        std::string text;
-        for (auto it = j.begin(); it != j.end(); ++it)
-        {
-            if (!it.value().is_number())
-                throw InputError("--joints-file '" + options.jointsFile + "': value of '" + it.key() +
-                                 "' is not a number");
-            std::ostringstream ss;
-            ss.precision(17);
-            ss << it.key() << "=" << it.value().get<double>();
-            text += (text.empty() ? "" : ",") + ss.str();
-        }
-        if (!text.empty())
-            robots::parseJointAssignments(model, text, q, "--joints-file '" + options.jointsFile + "'");
+        const std::string where = "--joints-file '" + options.jointsFile + "'";
+        const nlohmann::json j = parseJsonText(readTextFile(options.jointsFile, "--joints-file"), where);
+        robots::assignJointValues(model, jointObject(j, where), q, where);
     }
     if (!options.joints.empty())
         robots::parseJointAssignments(model, options.joints, q, "--joints");

@@ -24,6 +24,13 @@ struct RobotOptions
     std::string jointsFile;                 ///< --joints-file F.json
 };
 
+/// Thrown by a command that has printed its result and must end with a non-zero exit code that is neither bad
+/// input nor infeasible (`collision regress` with a failing case exits 1). main() returns `code`.
+struct CommandFailed
+{
+    int code;
+};
+
 /// Add --robot, --srdf and --package-path to a subcommand.
 void addRobotOptions(CLI::App* sub, RobotOptions& options);
 /// Add --joints and --joints-file.

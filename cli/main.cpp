@@ -1,15 +1,20 @@
 // throwkit -- whole-body throw planning for humanoid robots (command-line entry point).
 #include "commands.hpp"
+#include "common.hpp"
 
 #include <throwkit/robots/errors.hpp>
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 
 int main(int argc, char** argv)
 {
+    // Over a file-size limit (ulimit -f) a write fails with EFBIG and the command reports it (exit 2, no partial
+    // file) instead of the process dying of SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App app{"throwkit: plan whole-body throws for humanoid robots with sparse reachable maps"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "throwkit 0.1.0");
@@ -52,6 +57,10 @@ int main(int argc, char** argv)
     catch (const CLI::CallForVersion& e)
     {
         return app.exit(e);
+    }
+    catch (const throwkit::cli::CommandFailed& e)
+    {
+        return e.code;
     }
     catch (const CLI::ParseError& e)
     {

@@ -12,6 +12,7 @@
 //   phase                               double | left | right (left = single support on the left foot)
 #include "commands.hpp"
 #include "common.hpp"
+#include "input_files.hpp"
 
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/walking/walking.hpp>
@@ -125,12 +126,12 @@ bool startsWith(const std::string& text, const std::string& prefix)
 [[noreturn]] void rethrow(const tw::WalkingInputError& e, const WalkOptions& o)
 {
     const std::string what = e.what();
+    if (!o.plan.empty() && (startsWith(what, "steps") || startsWith(what, "stance")))
+    {
+        throw InputError("--plan " + o.plan + ": " + what);
+    }
     if (startsWith(what, "steps[") || startsWith(what, "stance"))
     {
-        if (!o.plan.empty())
-        {
-            throw InputError("--plan " + o.plan + ": " + what);
-        }
         throw InputError("--steps/--step-length/--turn-deg/--foot-spacing: " + what);
     }
     if (startsWith(what, "steps "))
@@ -152,166 +153,10 @@ bool startsWith(const std::string& text, const std::string& prefix)
     throw InputError(what);
 }
 
-tw::Side parseSide(const std::string& text, const std::string& where)
-{
-    if (text == "left")
-    {
-        return tw::Side::Left;
-    }
-    if (text == "right")
-    {
-        return tw::Side::Right;
-    }
-    throw InputError(where + " must be \"left\" or \"right\" (got \"" + text + "\")");
-}
-
-double numberField(const json& object, const char* key, const std::string& where, bool required, double fallback)
-{
-    const auto it = object.find(key);
-    if (it == object.end())
-    {
-        if (required)
-        {
-            throw InputError(where + "." + key + " is missing");
-        }
-        return fallback;
-    }
-    if (!it->is_number())
-    {
-        throw InputError(where + "." + key + " must be a number (got " + it->dump() + ")");
-    }
-    const double v = it->get<double>();
-    if (!std::isfinite(v))
-    {
-        throw InputError(where + "." + key + " must be finite");
-    }
-    return v;
-}
-
-tw::Footstep footFromJson(const json& j, const std::string& where, tw::Side defaultSide, bool sideRequired)
-{
-    if (!j.is_object())
-    {
-        throw InputError(where + " must be an object {\"x\", \"y\", \"yaw\", \"side\"} (got " + j.dump() + ")");
-    }
-    tw::Footstep f;
-    f.x = numberField(j, "x", where, true, 0.0);
-    f.y = numberField(j, "y", where, true, 0.0);
-    f.yaw = numberField(j, "yaw", where, false, 0.0);
-    if (j.contains("yaw_deg"))
-    {
-        f.yaw = numberField(j, "yaw_deg", where, true, 0.0) * kPi / 180.0;
-    }
-    f.side = defaultSide;
-    const auto side = j.find("side");
-    if (side == j.end())
-    {
-        if (sideRequired)
-        {
-            throw InputError(where + ".side is missing (\"left\" or \"right\")");
-        }
-    }
-    else
-    {
-        if (!side->is_string())
-        {
-            throw InputError(where + ".side must be \"left\" or \"right\" (got " + side->dump() + ")");
-        }
-        f.side = parseSide(side->get<std::string>(), where + ".side");
-    }
-    return f;
-}
-
-/// Plan file: {"stance": {"left": {x, y, yaw}, "right": {...}}, "steps": [{x, y, yaw, side}, ...]} or just the
-/// steps array. yaw in radians (or "yaw_deg"); the stance defaults to the feet at (0, +-foot-spacing/2).
+/// The --plan file (parser in input_files.cpp, shared with the fuzz target).
 tw::FootstepPlan readPlan(const std::string& path, double footSpacing)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-    {
-        throw InputError("--plan " + path + ": cannot read the file");
-    }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    json j;
-    try
-    {
-        j = json::parse(buffer.str());
-    }
-    catch (const json::parse_error& e)
-    {
-        throw InputError("--plan " + path + ": malformed JSON (" + e.what() + ")");
-    }
-    const std::string where = "--plan " + path + ": ";
-    tw::FootstepPlan plan;
-    plan.stanceLeft = {0.0, 0.5 * footSpacing, 0.0, tw::Side::Left};
-    plan.stanceRight = {0.0, -0.5 * footSpacing, 0.0, tw::Side::Right};
-    const json* steps = nullptr;
-    if (j.is_array())
-    {
-        steps = &j;
-    }
-    else if (j.is_object())
-    {
-        const auto it = j.find("steps");
-        if (it == j.end())
-        {
-            throw InputError(where + "\"steps\" is missing (a list of {\"x\", \"y\", \"yaw\", \"side\"})");
-        }
-        steps = &*it;
-        const auto stance = j.find("stance");
-        if (stance != j.end())
-        {
-            if (!stance->is_object())
-            {
-                throw InputError(where + "\"stance\" must be an object {\"left\": {...}, \"right\": {...}}");
-            }
-            for (const char* key : {"left", "right"})
-            {
-                const auto foot = stance->find(key);
-                if (foot == stance->end())
-                {
-                    throw InputError(where + "stance." + key + " is missing");
-                }
-                const tw::Side side = std::string(key) == "left" ? tw::Side::Left : tw::Side::Right;
-                tw::Footstep f;
-                try
-                {
-                    f = footFromJson(*foot, std::string("stance.") + key, side, false);
-                }
-                catch (const InputError& e)
-                {
-                    throw InputError(where + e.what());
-                }
-                if (f.side != side)
-                {
-                    throw InputError(where + "stance." + key + ".side contradicts its key");
-                }
-                (side == tw::Side::Left ? plan.stanceLeft : plan.stanceRight) = f;
-            }
-        }
-    }
-    else
-    {
-        throw InputError(where + "expected an object with \"steps\" or an array of steps (got " +
-                         std::string(j.type_name()) + ")");
-    }
-    if (!steps->is_array())
-    {
-        throw InputError(where + "\"steps\" must be an array (got " + std::string(steps->type_name()) + ")");
-    }
-    for (std::size_t k = 0; k < steps->size(); ++k)
-    {
-        try
-        {
-            plan.steps.push_back(footFromJson((*steps)[k], "steps[" + std::to_string(k) + "]", tw::Side::Left, true));
-        }
-        catch (const InputError& e)
-        {
-            throw InputError(where + e.what());
-        }
-    }
-    return plan;
+    return parseWalkPlan(readTextFile(path, "--plan"), path, footSpacing);
 }
 
 json footJson(const tw::Footstep& f)

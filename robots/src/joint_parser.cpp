@@ -8,6 +8,27 @@
 namespace throwkit::robots
 {
 
+namespace
+{
+
+/// Index in q of actuated joint `name`, once only. \throws InputError naming `flag`.
+int jointSlot(const Model& model, const std::string& name, std::set<std::string>& seen, const std::string& flag)
+{
+    const int j = model.jointIndex(name);
+    if (j < 0)
+        throw InputError(flag + ": unknown joint '" + name + "' (see `throwkit robot info`)");
+    const int k = model.qIndex(name);
+    if (k < 0)
+        throw InputError(flag + ": joint '" + name + "' is " +
+                         (model.joints[static_cast<size_t>(j)].mimic ? "a mimic joint" : "fixed") +
+                         " and takes no value");
+    if (!seen.insert(name).second)
+        throw InputError(flag + ": joint '" + name + "' is given twice");
+    return k;
+}
+
+}  // namespace
+
 void parseJointAssignments(const Model& model, const std::string& text, Eigen::VectorXd& q, const std::string& flag)
 {
     if (q.size() != model.nq)
@@ -32,20 +53,26 @@ void parseJointAssignments(const Model& model, const std::string& text, Eigen::V
             throw InputError(flag + ": '" + item + "' is not NAME=VALUE");
         const std::string name = item.substr(0, eq);
         const std::string value = item.substr(eq + 1);
-        const int j = model.jointIndex(name);
-        if (j < 0)
-            throw InputError(flag + ": unknown joint '" + name + "' (see `throwkit robot info`)");
-        const int k = model.qIndex(name);
-        if (k < 0)
-            throw InputError(flag + ": joint '" + name + "' is " +
-                             (model.joints[static_cast<size_t>(j)].mimic ? "a mimic joint" : "fixed") +
-                             " and takes no value");
-        if (!seen.insert(name).second)
-            throw InputError(flag + ": joint '" + name + "' is given twice");
         char* endp = nullptr;
         const double v = std::strtod(value.c_str(), &endp);
+        const int k = jointSlot(model, name, seen, flag);
         if (endp == value.c_str() || *endp != '\0')
             throw InputError(flag + ": value '" + value + "' of joint '" + name + "' is not a number");
+        if (!std::isfinite(v))
+            throw InputError(flag + ": value of joint '" + name + "' is not finite");
+        q[k] = v;
+    }
+}
+
+void assignJointValues(const Model& model, const std::vector<std::pair<std::string, double>>& values,
+                       Eigen::VectorXd& q, const std::string& flag)
+{
+    if (q.size() != model.nq)
+        q = model.homeConfiguration();
+    std::set<std::string> seen;
+    for (const auto& [name, v] : values)
+    {
+        const int k = jointSlot(model, name, seen, flag);
         if (!std::isfinite(v))
             throw InputError(flag + ": value of joint '" + name + "' is not finite");
         q[k] = v;

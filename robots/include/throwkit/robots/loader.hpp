@@ -4,6 +4,7 @@
 #include <throwkit/robots/model.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace throwkit::robots
@@ -36,5 +37,11 @@ std::string defaultRobotPath();
 /// \throws InputError for unknown or non-actuated names, duplicates, or non-finite values.
 void parseJointAssignments(const Model& model, const std::string& text, Eigen::VectorXd& q,
                            const std::string& flag = "--joints");
+
+/// Set named joints from (NAME, value) pairs (a parsed --joints-file or case-file "joints" object), starting
+/// from `q`. Names are taken whole (a name with ',' or '=' is just an unknown joint).
+/// \throws InputError for unknown or non-actuated names, duplicates, or non-finite values.
+void assignJointValues(const Model& model, const std::vector<std::pair<std::string, double>>& values,
+                       Eigen::VectorXd& q, const std::string& flag);
 
 }  // namespace throwkit::robots
