@@ -20,6 +20,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -544,8 +545,12 @@ void writeFileAtomic(const std::string& path, const void* data, std::size_t size
     if (fd < 0)
         throw InputError("cannot write '" + path + "': " + std::strerror(errno));
     const std::string tmp(buf.data());
+    // The lock marks the temporary file as live until it is renamed: removeStaleTempFiles() deletes only
+    // unlocked ones (their writer died; the kernel drops the lock with the process).
+    ::flock(fd, LOCK_EX | LOCK_NB);
     auto failWith = [&](const std::string& why) {
         ::unlink(tmp.c_str());
+        ::close(fd);
         throw InputError("cannot write '" + path + "': " + why + " (nothing was written)");
     };
     const auto* p = static_cast<const unsigned char*>(data);
@@ -557,28 +562,49 @@ void writeFileAtomic(const std::string& path, const void* data, std::size_t size
         {
             if (errno == EINTR)
                 continue;
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            failWith(why);
+            failWith(std::strerror(errno));
         }
         if (w == 0)
-        {
-            ::close(fd);
             failWith("the write made no progress (disk full?)");
-        }
         written += static_cast<std::size_t>(w);
     }
     if (::fsync(fd) != 0)
-    {
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        failWith(why);
-    }
-    if (::close(fd) != 0)
         failWith(std::strerror(errno));
-    ::chmod(tmp.c_str(), 0644);
+    ::fchmod(fd, 0644);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
         failWith(std::strerror(errno));
+    if (::close(fd) != 0)
+        throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+    // Make the rename itself durable (best effort: some file systems refuse fsync on a folder).
+    const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (dfd >= 0)
+    {
+        ::fsync(dfd);
+        ::close(dfd);
+    }
+}
+
+std::size_t removeStaleTempFiles(const std::string& dir)
+{
+    std::size_t removed = 0;
+    std::error_code ec;
+    fs::directory_iterator it(dir, ec), end;
+    for (; !ec && it != end; it.increment(ec))
+    {
+        const std::string name = it->path().filename().string();
+        // ".<file>.tmp.XXXXXX", as writeFileAtomic names them.
+        const std::size_t at = name.rfind(".tmp.");
+        if (name.size() < 12 || name[0] != '.' || at == std::string::npos || name.size() - at != 11)
+            continue;
+        const int fd = ::open(it->path().c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0)
+            continue;
+        // Locked: a writer is still at work. Unlocked: its writer died before the rename.
+        if (::flock(fd, LOCK_EX | LOCK_NB) == 0 && ::unlink(it->path().c_str()) == 0)
+            ++removed;
+        ::close(fd);
+    }
+    return removed;
 }
 
 }  // namespace throwkit::srm

@@ -83,6 +83,7 @@ SparseReachableMap findOrBuild(const robots::Model& model, const BuildOptions& o
     if (ec || !fs::is_directory(dir))
         throw InputError("cannot create the SRM cache folder '" + dir.string() + "': " +
                          (ec ? ec.message() : std::string("not a folder")));
+    removeStaleTempFiles(dir.string());
     rep.stats = builder.build(rep.path);
     SparseReachableMap map = SparseReachableMap::load(rep.path, expect);
     if (report != nullptr)

@@ -128,6 +128,10 @@ MapInfo mergeShards(const std::vector<std::string>& inputs, const std::string& o
 /// file; on any failure the temporary file is removed). \throws InputError naming `path` and the cause.
 void writeFileAtomic(const std::string& path, const void* data, std::size_t size);
 
+/// Delete the temporary files writeFileAtomic() left in `dir` when its process died before the rename (a
+/// SIGKILL mid-write); files of writers still at work are kept (they hold a lock). Returns how many it removed.
+std::size_t removeStaleTempFiles(const std::string& dir);
+
 /// This library's version string (stored in the header as tool_version).
 const char* toolVersion();
 
