@@ -22,7 +22,7 @@ function(throwkit_add_test name)
   endif()
 endfunction()
 
-foreach(dir robots walking collision srm ik planners cli install)
+foreach(dir robots walking collision srm ik planners cli install fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt" AND NOT dir IN_LIST THROWKIT_EXCLUDE)
     add_subdirectory(${dir})
   endif()
