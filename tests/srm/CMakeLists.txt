@@ -9,3 +9,6 @@ add_dependencies(test_cli_srm throwkit_cli)
 # shard determinism at full size.
 throwkit_add_test(test_srm_long SOURCES test_srm_long.cpp LIBS throwkit::srm nlohmann_json::nlohmann_json LABELS long)
 add_dependencies(test_srm_long throwkit_cli)
+# Crash safety of the cache: SIGKILL mid-build, concurrent builds, full disk, read-only folder (CLI processes).
+throwkit_add_test(test_srm_faults SOURCES test_srm_faults.cpp LIBS throwkit::srm PROPERTIES TIMEOUT 300)
+add_dependencies(test_srm_faults throwkit_cli)
