@@ -9,12 +9,13 @@ PACKAGES=(
   libassimp-dev python3-matplotlib python3-numpy
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
 )
+# Sanitizers and libFuzzer: clang 14 (Debian 12's clang) with its compiler-rt (libclang_rt.fuzzer, asan, ubsan).
 if [[ "${THROWKIT_SANITIZE:-}" != "" || "${THROWKIT_FUZZ:-}" != "" ]]; then
-  PACKAGES+=(clang libclang-rt-14-dev)
+  PACKAGES+=(clang libclang-rt-14-dev llvm)
 fi
 missing=()
 for p in "${PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+  if ! dpkg -s "$p" 2>/dev/null | grep -q "^Status: install ok installed"; then
     missing+=("$p")
   fi
 done
@@ -27,5 +28,5 @@ if [[ $(id -u) -ne 0 ]]; then
   exit 1
 fi
 echo "installing: ${missing[*]}" >&2
-apt-get update
+DEBIAN_FRONTEND=noninteractive apt-get update </dev/null
 DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}" </dev/null

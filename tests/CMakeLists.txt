@@ -1,4 +1,6 @@
 # Test tree mirrors the library folders (OMPL-style). Each folder adds its own GoogleTest executables.
+# Labels: long (./test.sh --long), external (../shared models), install, walking, threaded (runs threads: the
+# TSan stage, ./test.sh --sanitize thread), fuzz (libFuzzer runs, only in a THROWKIT_FUZZ tree: ./test.sh --fuzz).
 include(GoogleTest)
 set(THROWKIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout (third-party models)")
 

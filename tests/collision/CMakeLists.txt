@@ -1,7 +1,8 @@
 # Collision checker: closed forms, fast path == plain FCL on random poses, padding, ground, meshes.
 throwkit_add_test(test_collision
   SOURCES test_checker.cpp test_acm.cpp
-  LIBS throwkit::collision Threads::Threads)
+  LIBS throwkit::collision Threads::Threads
+  LABELS threaded)
 
 # The shipped Hubo KHR-4: 10,000 random poses, fast path == plain FCL (verdict, pairs, minimum distance).
 throwkit_add_test(test_collision_hubo SOURCES test_hubo.cpp LIBS throwkit::collision)
