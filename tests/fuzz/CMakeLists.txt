@@ -27,8 +27,10 @@ foreach(entry ${fuzz_targets})
     set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus/${t})
     file(MAKE_DIRECTORY ${work} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
     set(dict "")
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dict/${t}.dict)
-      set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${t}.dict)
+    if(t STREQUAL "urdf")
+      set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/urdf.dict)
+    elseif(NOT t STREQUAL "srm")
+      set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/json.dict)
     endif()
     # New inputs go to the build tree's corpus (first folder); the seeds are read only.
     add_test(NAME fuzz_${t}
