@@ -112,7 +112,6 @@ std::pair<std::string, std::string> parseLinkPair(const std::string& text, const
     return {text.substr(0, comma), text.substr(comma + 1)};
 }
 
-/// Apply {"NAME": value} to q (through the shared parser, so the messages and rules are the same as --joints).
 // ---------------------------------------------------------------------------------------------------------
 
 struct CollideArgs
