@@ -2,6 +2,7 @@
 """Write the fuzz seed corpora and the malformed-input corpora under tests/fuzz/corpus/<target>/.
 
   corpus/<target>/seed-*          real (valid) inputs in the fuzz target's format
+  corpus/<target>/regression-*    inputs the fuzzers found (kept, not written here)
   corpus/<target>/malformed/*     broken inputs; tests/fuzz/test_malformed_cli.cpp runs the CLI on each one and
                                   expects exit 2 with a message naming the file or flag
 
@@ -72,6 +73,7 @@ def urdf_cases():
     c["duplicate_joint"] = robot(LINK % "a" + LINK % "b" + LINK % "c" + REV % ("j", "a", "b") + REV % ("j", "b", "c"))
     c["two_parents"] = robot(LINK % "a" + LINK % "b" + LINK % "c" + REV % ("j1", "a", "c") + REV % ("j2", "b", "c"))
     c["loop"] = robot(LINK % "a" + LINK % "b" + REV % ("j1", "a", "b") + REV % ("j2", "b", "a"))
+    c["cycle_beside_root"] = robot(LINK % "a" + LINK % "b" + LINK % "c" + REV % ("j1", "b", "c") + REV % ("j2", "c", "b"))
     c["child_is_parent"] = robot(LINK % "a" + REV % ("j", "a", "a"))
     c["revolute_no_limit"] = arm_replace('<limit lower="-3.14159" upper="3.14159" velocity="2" effort="5"/>', "")
     c["limit_lower_above_upper"] = arm_replace('lower="-3.14159" upper="3.14159"', 'lower="2" upper="-2"')
@@ -388,8 +390,13 @@ def make_srm(cli):
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
+    # Rewrite what this script owns; keep the fuzzers' findings (regression-*).
     for t in ("urdf", "joints", "collision_cases", "walk_plan", "srm"):
-        shutil.rmtree(os.path.join(OUT, t), ignore_errors=True)
+        shutil.rmtree(os.path.join(OUT, t, "malformed"), ignore_errors=True)
+        if os.path.isdir(os.path.join(OUT, t)):
+            for f in os.listdir(os.path.join(OUT, t)):
+                if f.startswith("seed-"):
+                    os.remove(os.path.join(OUT, t, f))
     make_urdf()
     make_joints()
     make_collision_cases()
@@ -397,7 +404,8 @@ def main():
     make_srm(os.path.abspath(sys.argv[1]))
     for t in sorted(os.listdir(OUT)):
         m = os.path.join(OUT, t, "malformed")
-        print("%-16s %3d seeds, %3d malformed" % (t, len(os.listdir(os.path.join(OUT, t))) - 1, len(os.listdir(m))))
+        print("%-16s %3d seeds and findings, %3d malformed" % (t, len(os.listdir(os.path.join(OUT, t))) - 1,
+                                                              len(os.listdir(m))))
 
 
 if __name__ == "__main__":

@@ -191,7 +191,8 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
         throw InputError(ctx.label + ": the robot has no <link>");
 
     std::set<std::string> jointNames;
-    std::map<std::string, std::string> parentOf;  // child link -> joint name
+    std::map<std::string, std::string> parentOf;      // child link -> joint name
+    std::map<std::string, std::string> parentLinkOf;  // child link -> parent link
     std::set<std::string> children;
     std::map<std::string, const tinyxml2::XMLElement*> jointElements;
     for (auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
@@ -229,6 +230,7 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
             throw InputError(ctx.where(j) + " link '" + c + "' has two parent joints ('" + parentOf[c] + "' and '" +
                              jn + "')");
         parentOf[c] = jn;
+        parentLinkOf[c] = p;
         if (auto* o = j->FirstChildElement("origin"))
         {
             double v[3];
@@ -295,6 +297,24 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
                 names += (names.empty() ? "'" : ", '") + l + "'";
         throw InputError(ctx.label + ": the model has " + std::to_string(roots) +
                          " root links (" + names + "); a URDF must be one tree");
+    }
+    // One root, one parent each: a link that does not reach the root sits on a cycle (urdfdom would accept it
+    // and leak the cycle's links).
+    std::set<std::string> reachesRoot{rootName};
+    for (const auto& l : linkNames)
+    {
+        std::vector<std::string> path;
+        std::string at = l;
+        while (!reachesRoot.count(at))
+        {
+            path.push_back(at);
+            if (path.size() > linkNames.size())
+                throw InputError(ctx.where(jointElements.at(parentOf.at(l))) + " joint '" + parentOf.at(l) +
+                                 "': the joints form a cycle through link '" + l + "' (it is not connected to the "
+                                 "root link '" + rootName + "')");
+            at = parentLinkOf.at(at);
+        }
+        reachesRoot.insert(path.begin(), path.end());
     }
 }
 

@@ -1,5 +1,6 @@
-// Without libFuzzer (the GCC and sanitizer builds): feed every file named on the command line, or every file in
-// a named folder, to LLVMFuzzerTestOneInput once. Keeps the seed corpora and past crashes as regression tests.
+// Without libFuzzer (the GCC and sanitizer builds): feed every file named on the command line, or every file
+// below a named folder, to LLVMFuzzerTestOneInput once. Keeps the seeds, the malformed inputs and past findings
+// (corpus/<target>/regression-*) as regression tests.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -18,7 +19,7 @@ int main(int argc, char** argv)
     {
         if (fs::is_directory(argv[i]))
         {
-            for (const auto& e : fs::directory_iterator(argv[i]))
+            for (const auto& e : fs::recursive_directory_iterator(argv[i]))
                 if (e.is_regular_file())
                     files.push_back(e.path());
         }

@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<robot name="r">
+<link name="a"/><link name="b"/><link name="c"/><joint name="j1" type="revolute"><parent link="b"/><child link="c"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="5"/></joint><joint name="j2" type="revolute"><parent link="c"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="5"/></joint>
+</robot>
