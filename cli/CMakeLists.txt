@@ -13,6 +13,11 @@ foreach(pair "walking;walk_command.cpp;THROWKIT_HAVE_WALKING"
     list(APPEND THROWKIT_CLI_LIBS throwkit::${lib})
   endif()
 endforeach()
+# Files every throw command writes (plan.json, trajectories, samples, figures), shared by `throw plan` and
+# `throw keyframe`.
+if("THROWKIT_HAVE_PLANNERS" IN_LIST THROWKIT_CLI_DEFS)
+  list(APPEND THROWKIT_CLI_SOURCES throw_export.cpp)
+endif()
 add_executable(throwkit_cli ${THROWKIT_CLI_SOURCES})
 set_target_properties(throwkit_cli PROPERTIES OUTPUT_NAME throwkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(throwkit_cli PRIVATE ${THROWKIT_CLI_DEFS} THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

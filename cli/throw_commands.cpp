@@ -1,6 +1,7 @@
 // `throwkit throw plan`: the whole throw, written as plan.json, trajectory.csv, trajectory.traj and figures.
 #include "commands.hpp"
 #include "common.hpp"
+#include "throw_export.hpp"
 
 #include <throwkit/collision/checker.hpp>
 #include <throwkit/planners/throw_planner.hpp>
@@ -27,22 +28,6 @@ namespace
 
 constexpr double kDeg = M_PI / 180.0;
 
-/// hubo-read-trajectory column order (hubo-facts §5, HRT src/hubo-read-trajectory.c).
-const char* kHuboTrajOrder[40] = {"RHY", "RHR", "RHP", "RKN", "RAP", "RAR", "LHY", "LHR", "LHP", "LKN",
-                                  "LAP", "LAR", "RSP", "RSR", "RSY", "REB", "RWY", "RWR", "RWP", "LSP",
-                                  "LSR", "LSY", "LEB", "LWY", "LWR", "LWP", "NKY", "NK1", "NK2", "WST",
-                                  "RF1", "RF2", "RF3", "RF4", "RF5", "LF1", "LF2", "LF3", "LF4", "LF5"};
-
-nlohmann::json vec(const Eigen::Vector3d& v)
-{
-    return {v.x(), v.y(), v.z()};
-}
-
-nlohmann::json num(double v)
-{
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 struct ThrowArgs
 {
     RobotOptions robot;
@@ -54,44 +39,6 @@ struct ThrowArgs
     int maxDraws = 3000;
     std::string logLevel = "warn";
 };
-
-std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan)
-{
-    std::ostringstream s;
-    s.precision(10);
-    s << "t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz";
-    for (int k = 0; k < model.nq; ++k)
-        s << "," << model.qName(k);
-    s << "\n";
-    const Eigen::Quaterniond bq(plan.base.rotation);
-    for (size_t i = 0; i < plan.q.size(); ++i)
-    {
-        s << plan.times[i] << "," << plan.base.translation.x() << "," << plan.base.translation.y() << ","
-          << plan.base.translation.z() << "," << bq.w() << "," << bq.x() << "," << bq.y() << "," << bq.z();
-        for (int k = 0; k < model.nq; ++k)
-            s << "," << plan.q[i][k];
-        s << "\n";
-    }
-    return s.str();
-}
-
-/// The 40-column hubo-read-trajectory file, or empty when the model lacks one of the Hubo joints.
-std::string trajectoryTraj(const robots::Model& model, const planners::ThrowPlan& plan)
-{
-    int cols[40];
-    for (int c = 0; c < 40; ++c)
-        if ((cols[c] = model.qIndex(kHuboTrajOrder[c])) < 0)
-            return "";
-    std::ostringstream s;
-    s.precision(8);
-    for (const auto& q : plan.q)
-    {
-        for (int c = 0; c < 40; ++c)
-            s << (c ? " " : "") << q[cols[c]];
-        s << "\n";
-    }
-    return s.str();
-}
 
 nlohmann::json planJson(const robots::Model& model, const planners::ThrowPlan& plan, const ThrowArgs& a,
                         const planners::ThrowRequest& req, const std::string& srmPath, bool cacheHit)
@@ -115,76 +62,15 @@ nlohmann::json planJson(const robots::Model& model, const planners::ThrowPlan& p
         request["elevation_deg"] = a.elevationDeg;
         request["azimuth_deg"] = a.azimuthDeg;
     }
-    const auto& r = plan.release;
-    nlohmann::json joints = nlohmann::json::array();
-    for (int k = 0; k < model.nq; ++k)
-        joints.push_back(model.qName(k));
-    nlohmann::json timing = nlohmann::json::object();
-    for (const auto& [k, v] : plan.timingMs)
-        timing[k] = v;
-    const auto& c = plan.checks;
-    const Eigen::Vector3d req_v = plan.requestedVelocity;
-    const double angleErr =
-        std::acos(std::clamp(req_v.normalized().dot(r.velocity.normalized()), -1.0, 1.0)) / kDeg;
-    return {
-        {"robot", {{"name", model.name}, {"hash", model.contentHash}}},
-        {"request", request},
-        {"release",
-         {{"time", r.time},
-          {"position", vec(r.position)},
-          {"velocity", vec(r.velocity)},
-          {"speed", r.speed},
-          {"elevation_deg", r.elevation / kDeg},
-          {"azimuth_deg", r.azimuth / kDeg},
-          {"requested_velocity", vec(req_v)},
-          {"speed_error", (r.speed - req_v.norm()) / req_v.norm()},
-          {"direction_error_deg", angleErr},
-          {"velocity_with_wrist_boost", vec(plan.boostedVelocity)},
-          {"joints_only_speed", r.speed}}},
-        {"ball",
-         {{"landing", vec(plan.flight.landing)},
-          {"flight_time", plan.flight.time},
-          {"reached_target_height", plan.flight.reached},
-          {"crosses_plate", plan.crossesPlate},
-          {"plate_distance", plan.plateDistance},
-          {"drag", req.ball.drag}}},
-        {"trajectory",
-         {{"file", "trajectory.csv"},
-          {"traj_file", "trajectory.traj"},
-          {"rate_hz", req.rateHz},
-          {"duration", plan.times.back()},
-          {"samples", plan.times.size()},
-          {"joints", joints},
-          {"group_joints", plan.groupJoints},
-          {"velocity_limits", std::vector<double>(model.velocityLimits.data(),
-                                                  model.velocityLimits.data() + model.nq)},
-          {"ball_speed", plan.ballSpeed},
-          {"phases",
-           {{"setup", {0, plan.throwStart}},
-            {"throw", {plan.throwStart, plan.throwEnd}},
-            {"hold", {plan.holdStart, plan.holdEnd}},
-            {"return", {plan.throwEnd, static_cast<int>(plan.times.size()) - 1}}}}}},
-        {"checks",
-         {{"self_collision_free", c.selfCollisionFree},
-          {"within_position_limits", c.withinPositionLimits},
-          {"max_velocity_ratio", c.maxVelocityRatio},
-          {"max_velocity_joint", c.maxVelocityJoint},
-          {"max_torque_ratio", c.maxTorqueRatio},
-          {"max_torque_joint", c.maxTorqueJoint},
-          {"torque_checked_joints", c.torqueJoints},
-          {"zmp_min_margin", num(c.zmpMinMargin)},
-          {"com_min_margin", num(c.comMinMargin)},
-          {"all_passed", c.allPassed()}}},
-        {"tracking",
-         {{"max_error", plan.maxTrackingError},
-          {"max_hold_error", plan.maxHoldTrackingError},
-          {"line_length", plan.lineLength},
-          {"srm_draws", plan.draws},
-          {"srm_start_pose", plan.startPose}}},
-        {"setup", {{"waypoints", plan.setupWaypoints}, {"direct", plan.setupDirect}}},
-        {"return", {{"waypoints", plan.returnWaypoints}, {"direct", plan.returnDirect}}},
-        {"timing_ms", timing},
-        {"seed", plan.seed}};
+    nlohmann::json out = throwPlanJson(model, plan, request, req.rateHz, req.ball.drag);
+    out["tracking"] = {{"max_error", plan.maxTrackingError},
+                       {"max_hold_error", plan.maxHoldTrackingError},
+                       {"line_length", plan.lineLength},
+                       {"srm_draws", plan.draws},
+                       {"srm_start_pose", plan.startPose}};
+    out["setup"] = {{"waypoints", plan.setupWaypoints}, {"direct", plan.setupDirect}};
+    out["return"] = {{"waypoints", plan.returnWaypoints}, {"direct", plan.returnDirect}};
+    return out;
 }
 
 void setOmplLogLevel(const std::string& level)
@@ -201,21 +87,6 @@ void setOmplLogLevel(const std::string& level)
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     else
         throw InputError("--log-level: '" + level + "' is not one of debug, info, warn, error, none");
-}
-
-/// Draw the figures with Debian's matplotlib; a missing python is a warning, not an error.
-void drawFigures(const std::string& dir)
-{
-    const std::string script = std::string(THROWKIT_SOURCE_DIR) + "/scripts/plot_throw.py";
-    std::error_code ec;
-    if (!fs::exists(script, ec) || !fs::exists("/usr/bin/python3", ec))
-    {
-        std::cerr << "note: figures skipped (no /usr/bin/python3 or " << script << ")\n";
-        return;
-    }
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' >&2";
-    if (std::system(cmd.c_str()) != 0)
-        std::cerr << "warning: drawing the figures failed (" << cmd << ")\n";
 }
 
 }  // namespace
@@ -337,22 +208,9 @@ void registerThrowCommands(CLI::App& app)
             cacheHit = report.cacheHit;
         }
         const planners::ThrowPlan p = planners::planThrow(model, cm, map, req);
-        const nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
+        nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
         if (!a.out.empty())
-        {
-            std::error_code ec;
-            fs::create_directories(a.out, ec);
-            if (ec || !fs::is_directory(a.out))
-                throw InputError("-o: cannot create the output folder '" + a.out + "': " + ec.message());
-            writeFileAtomic((fs::path(a.out) / "trajectory.csv").string(), trajectoryCsv(model, p));
-            const std::string traj = trajectoryTraj(model, p);
-            if (!traj.empty())
-                writeFileAtomic((fs::path(a.out) / "trajectory.traj").string(), traj);
-            else
-                std::cerr << "note: trajectory.traj skipped: the model lacks the 40 Hubo joint names\n";
-            writeFileAtomic((fs::path(a.out) / "plan.json").string(), out.dump(2) + "\n");
-            drawFigures(a.out);
-        }
+            writeThrowOutputs(a.out, model, cm, p, out, model.linkIndex(a.ee), req.ball, req.carryBall);
         if (a.json)
             printJson(out);
         else

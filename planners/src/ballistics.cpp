@@ -35,10 +35,16 @@ Eigen::Vector3d releaseDirection(double elevation, double azimuth)
 }
 
 Flight fly(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, double height, const BallModel& ball,
-           double dt, double maxTime)
+           double dt, double maxTime, std::vector<Eigen::Vector4d>* path, double pathPeriod)
 {
     Flight f;
     const double g = ball.gravity;
+    if (path)
+        path->clear();
+    auto record = [&](double t, const Eigen::Vector3d& p) {
+        if (path && (path->empty() || t >= (*path).back()[0] + pathPeriod - 1e-12 || f.reached))
+            path->emplace_back(t, p.x(), p.y(), p.z());
+    };
     if (!ball.drag)
     {
         // z(t) = z0 + vz t - g t^2 / 2 = height, the later root.
@@ -54,6 +60,11 @@ Flight fly(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, dou
         f.time = t;
         f.landing = position + velocity * t + Eigen::Vector3d(0, 0, -0.5 * g * t * t);
         f.velocity = velocity + Eigen::Vector3d(0, 0, -g * t);
+        for (double s = 0; path && s < t; s += pathPeriod)
+            path->emplace_back(s, (position + velocity * s).x(), (position + velocity * s).y(),
+                               position.z() + velocity.z() * s - 0.5 * g * s * s);
+        if (path)
+            path->emplace_back(t, f.landing.x(), f.landing.y(), f.landing.z());
         return f;
     }
     const double k = ball.dragFactor();
@@ -62,6 +73,7 @@ Flight fly(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, dou
     double t = 0;
     while (t < maxTime)
     {
+        record(t, p);
         // Classical RK4 on (p, v).
         const Eigen::Vector3d a1 = acceleration(v, ball, k);
         const Eigen::Vector3d v2 = v + 0.5 * dt * a1, a2 = acceleration(v2, ball, k);
@@ -91,6 +103,7 @@ Flight fly(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, dou
             f.velocity = v + s * (vn - v);
             f.time = t + s * dt;
             f.reached = true;
+            record(f.time, f.landing);
             return f;
         }
         if (vn.z() < 0 && pn.z() < height && p.z() <= height)

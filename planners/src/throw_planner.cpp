@@ -163,9 +163,12 @@ Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<doubl
 
 PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
                          const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
-                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil)
+                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil,
+                         std::vector<SampleDynamics>* samples)
 {
     PlanChecks c;
+    if (samples)
+        samples->clear();
     c.selfCollisionFree = true;
     c.withinPositionLimits = true;
     c.zmpMinMargin = std::numeric_limits<double>::infinity();
@@ -240,6 +243,29 @@ PlanChecks computeChecks(const robots::Model& model, const collision::CollisionM
             const Eigen::Vector3d com = robots::centerOfMass(model, kinBase);
             c.zmpMinMargin = std::min(c.zmpMinMargin, signedDistance(poly, zmp));
             c.comMinMargin = std::min(c.comMinMargin, signedDistance(poly, com.head<2>()));
+            if (samples)
+            {
+                SampleDynamics& sd = samples->emplace_back();
+                sd.com = com;
+                sd.zmp = zmp;
+                sd.zmpMargin = signedDistance(poly, zmp);
+                sd.comMargin = signedDistance(poly, com.head<2>());
+                sd.support = poly;
+            }
+        }
+        else if (samples)
+        {
+            SampleDynamics& sd = samples->emplace_back();
+            sd.com = robots::centerOfMass(model, kinBase);
+            sd.zmpMargin = sd.comMargin = std::numeric_limits<double>::quiet_NaN();
+        }
+        if (samples)
+        {
+            samples->back().velocity = v;
+            samples->back().torque = tau;
+            for (int k = 0; k < model.nq; ++k)
+                if (leg[static_cast<size_t>(k)])
+                    samples->back().torque[k] = 0.0;
         }
     }
     if (!balance)
@@ -248,6 +274,44 @@ PlanChecks computeChecks(const robots::Model& model, const collision::CollisionM
         c.comMinMargin = std::numeric_limits<double>::quiet_NaN();
     }
     return c;
+}
+
+void evaluateRelease(const robots::Model& model, ThrowPlan& plan, int ee, int releaseSample, const BallModel& ball,
+                     double wristBoost, const Eigen::Vector3d* target)
+{
+    robots::Data d2(model);
+    robots::forwardKinematics(model, d2, plan.q[static_cast<size_t>(releaseSample)], plan.base);
+    plan.release.sample = releaseSample;
+    plan.release.time = plan.times[static_cast<size_t>(releaseSample)];
+    plan.release.position = d2.linkPose[static_cast<size_t>(ee)].translation;
+    plan.release.velocity = ballVelocity(model, plan.times, plan.q, plan.base, ee, releaseSample);
+    plan.release.speed = plan.release.velocity.norm();
+    plan.release.elevation = std::atan2(plan.release.velocity.z(), plan.release.velocity.head<2>().norm());
+    plan.release.azimuth = std::atan2(plan.release.velocity.y(), plan.release.velocity.x());
+    plan.boostedVelocity = plan.release.velocity;
+    if (wristBoost > 0 && plan.release.speed > 0)
+        plan.boostedVelocity += wristBoost * plan.release.velocity.normalized();
+    plan.ballSpeed.clear();
+    for (size_t i = 0; i < plan.q.size(); ++i)
+        plan.ballSpeed.push_back(
+            ballVelocity(model, plan.times, plan.q, plan.base, ee, static_cast<int>(i)).norm());
+    // Flight from the exported release state, down to the target height (or the ground).
+    const double targetZ = target ? target->z() : 0.0;
+    plan.flight = fly(plan.release.position, plan.boostedVelocity, targetZ, ball);
+    {
+        // The plate: kPlateDistance along the throw's azimuth (or at the target). The ball crosses it when its
+        // path reaches that horizontal distance above the ground, within the plate's half-width.
+        const Eigen::Vector2d dir2 = plan.boostedVelocity.head<2>().normalized();
+        const Eigen::Vector2d plate = target ? Eigen::Vector2d(target->head<2>())
+                                             : Eigen::Vector2d(plan.release.position.head<2>() + kPlateDistance * dir2);
+        plan.plateDistance = (plate - plan.release.position.head<2>()).norm();
+        const Flight toGround = fly(plan.release.position, plan.boostedVelocity, 0.0, ball);
+        const Eigen::Vector2d path = toGround.landing.head<2>() - plan.release.position.head<2>();
+        const Eigen::Vector2d toPlate = plate - plan.release.position.head<2>();
+        const double along = toPlate.dot(path.normalized());
+        const double lateral = std::fabs(toPlate.x() * path.normalized().y() - toPlate.y() * path.normalized().x());
+        plan.crossesPlate = toGround.reached && path.norm() >= along && lateral <= kPlateHalfWidth;
+    }
 }
 
 ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel& cm, const srm::SparseReachableMap& map,
@@ -607,38 +671,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     const int releaseSample = plan.throwStart + releaseIndex;
     plan.checks = computeChecks(model, cm, plan.times, plan.q, plan.base, ee, req.carryBall ? req.ball.mass : 0.0,
                                 releaseSample);
-    robots::Data d2(model);
-    robots::forwardKinematics(model, d2, plan.q[static_cast<size_t>(releaseSample)], plan.base);
-    plan.release.sample = releaseSample;
-    plan.release.time = plan.times[static_cast<size_t>(releaseSample)];
-    plan.release.position = d2.linkPose[static_cast<size_t>(ee)].translation;
-    plan.release.velocity = ballVelocity(model, plan.times, plan.q, plan.base, ee, releaseSample);
-    plan.release.speed = plan.release.velocity.norm();
-    plan.release.elevation = std::atan2(plan.release.velocity.z(), plan.release.velocity.head<2>().norm());
-    plan.release.azimuth = std::atan2(plan.release.velocity.y(), plan.release.velocity.x());
-    plan.boostedVelocity = plan.release.velocity;
-    if (req.wristBoost > 0 && plan.release.speed > 0)
-        plan.boostedVelocity += req.wristBoost * plan.release.velocity.normalized();
-    for (size_t i = 0; i < plan.q.size(); ++i)
-        plan.ballSpeed.push_back(
-            ballVelocity(model, plan.times, plan.q, plan.base, ee, static_cast<int>(i)).norm());
-    // Flight from the exported release state, down to the target height (or the ground).
-    const double targetZ = req.hasTarget ? req.target.z() : 0.0;
-    plan.flight = fly(plan.release.position, plan.boostedVelocity, targetZ, req.ball);
-    {
-        // The plate: kPlateDistance along the throw's azimuth (or at the target). The ball crosses it when its
-        // path reaches that horizontal distance above the ground, within the plate's half-width.
-        const Eigen::Vector2d dir2 = plan.boostedVelocity.head<2>().normalized();
-        const Eigen::Vector2d plate = req.hasTarget ? Eigen::Vector2d(req.target.head<2>())
-                                                    : Eigen::Vector2d(plan.release.position.head<2>() + kPlateDistance * dir2);
-        plan.plateDistance = (plate - plan.release.position.head<2>()).norm();
-        const Flight toGround = fly(plan.release.position, plan.boostedVelocity, 0.0, req.ball);
-        const Eigen::Vector2d path = toGround.landing.head<2>() - plan.release.position.head<2>();
-        const Eigen::Vector2d toPlate = plate - plan.release.position.head<2>();
-        const double along = toPlate.dot(path.normalized());
-        const double lateral = std::fabs(toPlate.x() * path.normalized().y() - toPlate.y() * path.normalized().x());
-        plan.crossesPlate = toGround.reached && path.norm() >= along && lateral <= kPlateHalfWidth;
-    }
+    evaluateRelease(model, plan, ee, releaseSample, req.ball, req.wristBoost, req.hasTarget ? &req.target : nullptr);
     plan.timingMs["checks"] = msSince(tChecks);
     plan.timingMs["total"] = msSince(tStart);
     return plan;

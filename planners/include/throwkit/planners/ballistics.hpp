@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace throwkit::planners
 {
 
@@ -36,8 +38,10 @@ struct Flight
 
 /// Fly a ball from a release state until it descends through z = `height` (or `maxTime` passes).
 /// Vacuum: closed form. Drag: classical RK4 with step `dt`, the crossing found by cubic Hermite interpolation.
+/// `path`, when given, receives (t, x, y, z) of the flight every `pathPeriod` seconds and at the crossing.
 Flight fly(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, double height, const BallModel& ball,
-           double dt = 1e-4, double maxTime = 20.0);
+           double dt = 1e-4, double maxTime = 20.0, std::vector<Eigen::Vector4d>* path = nullptr,
+           double pathPeriod = 0.01);
 
 /// Release direction from elevation (up from horizontal) and azimuth (about +z from +x) [rad].
 Eigen::Vector3d releaseDirection(double elevation, double azimuth);

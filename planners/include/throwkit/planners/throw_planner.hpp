@@ -130,11 +130,29 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
 /// the SRDF home pose (identity when the model has no left_sole/right_sole frames).
 robots::Transform standingBase(const robots::Model& model);
 
+/// What computeChecks() found at one sample (exported as samples.csv for the figures).
+struct SampleDynamics
+{
+    Eigen::VectorXd velocity, torque;                  ///< per actuated joint [rad/s], [N m] (legs: 0, unchecked)
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< world [m]
+    Eigen::Vector2d zmp = Eigen::Vector2d::Zero();     ///< world ground plane [m]
+    double zmpMargin = 0.0, comMargin = 0.0;           ///< signed distance to the support polygon [m]
+    std::vector<Eigen::Vector2d> support;              ///< support polygon, counter-clockwise [m]
+};
+
 /// Compute the checks of a sampled trajectory independently of how it was planned.
 /// \param carryUntil ball (point mass at `ee`) carried until this sample (-1: never).
+/// \param samples    when given, receives what was found at every sample.
 PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
                          const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
-                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil);
+                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil,
+                         std::vector<SampleDynamics>* samples = nullptr);
+
+/// The release of a sampled plan at `releaseSample`, from FK of the exported samples: fills plan.release,
+/// boostedVelocity (+ wristBoost along the release direction), ballSpeed, flight (down to the target's
+/// height, or the ground without a target), plateDistance and crossesPlate. Shared by every planner.
+void evaluateRelease(const robots::Model& model, ThrowPlan& plan, int eeLink, int releaseSample,
+                     const BallModel& ball, double wristBoost, const Eigen::Vector3d* target = nullptr);
 
 /// Ball-frame velocity at sample i by central differences of FK of the samples (world frame).
 Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
