@@ -16,7 +16,7 @@ endforeach()
 # Files every throw command writes (plan.json, trajectories, samples, figures), shared by `throw plan` and
 # `throw keyframe`.
 if("THROWKIT_HAVE_PLANNERS" IN_LIST THROWKIT_CLI_DEFS)
-  list(APPEND THROWKIT_CLI_SOURCES throw_export.cpp)
+  list(APPEND THROWKIT_CLI_SOURCES throw_export.cpp keyframe_command.cpp)
 endif()
 add_executable(throwkit_cli ${THROWKIT_CLI_SOURCES})
 set_target_properties(throwkit_cli PROPERTIES OUTPUT_NAME throwkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

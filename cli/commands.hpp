@@ -16,5 +16,7 @@ void registerCollisionCommands(CLI::App& app);
 void registerSrmCommands(CLI::App& app);
 /// `throw plan`
 void registerThrowCommands(CLI::App& app);
+/// `throw keyframe` (after registerThrowCommands: it joins the `throw` group)
+void registerKeyframeCommand(CLI::App& app);
 
 }  // namespace throwkit::cli

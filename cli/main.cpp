@@ -25,6 +25,7 @@ int main(int argc, char** argv)
 #endif
 #ifdef THROWKIT_HAVE_PLANNERS
     throwkit::cli::registerThrowCommands(app);
+    throwkit::cli::registerKeyframeCommand(app);
 #endif
     if (argc > 1 && argv[1][0] != '-')
     {

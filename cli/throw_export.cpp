@@ -103,6 +103,7 @@ nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPl
         timing[k] = v;
     const auto& c = plan.checks;
     const Eigen::Vector3d req_v = plan.requestedVelocity;
+    const bool requested = req_v.norm() > 0;  // the key-frame throw requests no velocity
     const double angleErr =
         std::acos(std::clamp(req_v.normalized().dot(r.velocity.normalized()), -1.0, 1.0)) / kDeg;
     return {
@@ -115,9 +116,9 @@ nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPl
           {"speed", r.speed},
           {"elevation_deg", r.elevation / kDeg},
           {"azimuth_deg", r.azimuth / kDeg},
-          {"requested_velocity", vec(req_v)},
-          {"speed_error", (r.speed - req_v.norm()) / req_v.norm()},
-          {"direction_error_deg", angleErr},
+          {"requested_velocity", requested ? vec(req_v) : nlohmann::json(nullptr)},
+          {"speed_error", requested ? num((r.speed - req_v.norm()) / req_v.norm()) : nlohmann::json(nullptr)},
+          {"direction_error_deg", requested ? num(angleErr) : nlohmann::json(nullptr)},
           {"velocity_with_wrist_boost", vec(plan.boostedVelocity)},
           {"joints_only_speed", r.speed}}},
         {"ball",

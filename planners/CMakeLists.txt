@@ -2,7 +2,7 @@ set(THROWKIT_PLANNERS_SOURCES src/ballistics.cpp src/profile.cpp)
 # The throw planner needs the collision and SRM libraries (and OMPL); the ball flight and profiles do not.
 if(TARGET collision AND TARGET srm AND TARGET ik)
   find_package(ompl REQUIRED)
-  list(APPEND THROWKIT_PLANNERS_SOURCES src/setup.cpp src/throw_planner.cpp)
+  list(APPEND THROWKIT_PLANNERS_SOURCES src/setup.cpp src/throw_planner.cpp src/keyframe.cpp)
   set(THROWKIT_HAVE_THROW_PLANNER ON PARENT_SCOPE)
   set(THROWKIT_HAVE_THROW_PLANNER ON)
 endif()

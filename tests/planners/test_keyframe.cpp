@@ -1,0 +1,232 @@
+// The key-frame throw's quartic interpolation (analytic and finite-difference checks) and its planner.
+#include <throwkit/planners/keyframe.hpp>
+#include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/loader.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace throwkit;
+using planners::QuarticSpline;
+
+namespace
+{
+
+/// Uneven knots and values, three channels (one constant).
+QuarticSpline example()
+{
+    const std::vector<double> t = {0.0, 0.4, 0.55, 1.1, 1.3, 2.0};
+    Eigen::MatrixXd y(6, 3);
+    y << 0.0, 1.0, 0.3,  //
+        1.2, -0.5, 0.3,  //
+        0.9, 0.4, 0.3,   //
+        -1.5, 2.0, 0.3,  //
+        -1.0, 1.5, 0.3,  //
+        0.2, 0.0, 0.3;
+    return QuarticSpline(t, y);
+}
+
+const robots::Model& hubo()
+{
+    static const robots::Model m = robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
+    return m;
+}
+
+}  // namespace
+
+TEST(QuarticSpline, PassesThroughEveryKeyAtItsTime)
+{
+    const QuarticSpline s = example();
+    const std::vector<double>& t = s.knotTimes();
+    for (int i = 0; i < static_cast<int>(t.size()); ++i)
+    {
+        const Eigen::VectorXd y = s.evaluate(t[static_cast<size_t>(i)]);
+        // From both neighbouring segments' polynomials too.
+        if (i > 0)
+            EXPECT_LT((s.evaluateOnSegment(i - 1, t[static_cast<size_t>(i)], 0) - y).cwiseAbs().maxCoeff(), 1e-9) << i;
+        if (i < s.segments())
+            EXPECT_LT((s.evaluateOnSegment(i, t[static_cast<size_t>(i)], 0) - y).cwiseAbs().maxCoeff(), 1e-9) << i;
+    }
+    EXPECT_NEAR(s.evaluate(0.4)[0], 1.2, 1e-9);
+    EXPECT_NEAR(s.evaluate(1.1)[1], 2.0, 1e-9);
+    EXPECT_NEAR(s.evaluate(2.0)[0], 0.2, 1e-9);
+    // A constant channel stays constant (zero jerk).
+    EXPECT_NEAR(s.evaluate(0.77)[2], 0.3, 1e-9);
+    EXPECT_LT(s.maxAbsJerk(2), 1e-6);
+}
+
+TEST(QuarticSpline, VelocityAndAccelerationAreContinuousAndZeroAtTheEnds)
+{
+    const QuarticSpline s = example();
+    const std::vector<double>& t = s.knotTimes();
+    for (int i = 1; i < s.segments(); ++i)
+        for (int d = 1; d <= 2; ++d)
+        {
+            const Eigen::VectorXd left = s.evaluateOnSegment(i - 1, t[static_cast<size_t>(i)], d);
+            const Eigen::VectorXd right = s.evaluateOnSegment(i, t[static_cast<size_t>(i)], d);
+            EXPECT_LT((left - right).cwiseAbs().maxCoeff(), 1e-7 * (1 + left.cwiseAbs().maxCoeff()))
+                << "knot " << i << " derivative " << d;
+        }
+    for (int d = 1; d <= 2; ++d)
+    {
+        EXPECT_LT(s.evaluateOnSegment(0, t.front(), d).cwiseAbs().maxCoeff(), 1e-8) << d;
+        EXPECT_LT(s.evaluateOnSegment(s.segments() - 1, t.back(), d).cwiseAbs().maxCoeff(), 1e-7) << d;
+    }
+    // Finite differences across each knot: no jump in the first difference quotient of position or velocity.
+    const double h = 1e-6;
+    for (int i = 1; i < s.segments(); ++i)
+    {
+        const double k = t[static_cast<size_t>(i)];
+        const Eigen::VectorXd vl = (s.evaluate(k) - s.evaluate(k - h)) / h, vr = (s.evaluate(k + h) - s.evaluate(k)) / h;
+        EXPECT_LT((vl - vr).cwiseAbs().maxCoeff(), 1e-3) << i;
+        const Eigen::VectorXd al = (s.evaluate(k, 1) - s.evaluate(k - h, 1)) / h;
+        const Eigen::VectorXd ar = (s.evaluate(k + h, 1) - s.evaluate(k, 1)) / h;
+        EXPECT_LT((al - ar).cwiseAbs().maxCoeff(), 1e-2 * (1 + al.cwiseAbs().maxCoeff())) << i;
+    }
+}
+
+TEST(QuarticSpline, DerivativesMatchFiniteDifferencesAndJerkIsBounded)
+{
+    const QuarticSpline s = example();
+    const double h = 1e-4;
+    for (int c = 0; c < 2; ++c)
+    {
+        const double bound = s.maxAbsJerk(c);
+        EXPECT_TRUE(std::isfinite(bound));
+        EXPECT_GT(bound, 0);
+        double fdMax = 0;
+        for (double t = 0.01; t < 1.99; t += 0.0137)
+        {
+            for (int d = 0; d < 3; ++d)
+            {
+                const double fd = (s.evaluate(t + h, d)[c] - s.evaluate(t - h, d)[c]) / (2 * h);
+                EXPECT_NEAR(fd, s.evaluate(t, d + 1)[c], 1e-4 * (1 + std::fabs(fd))) << "t " << t << " d " << d;
+            }
+            EXPECT_LE(std::fabs(s.evaluate(t, 3)[c]), bound * (1 + 1e-9));
+            // Third finite difference of the positions (what a controller sees at 200 Hz) within the bound.
+            const double dt = 0.005;
+            const double j3 = (s.evaluate(t + 1.5 * dt)[c] - 3 * s.evaluate(t + 0.5 * dt)[c] +
+                               3 * s.evaluate(t - 0.5 * dt)[c] - s.evaluate(t - 1.5 * dt)[c]) /
+                              (dt * dt * dt);
+            fdMax = std::max(fdMax, std::fabs(j3));
+        }
+        EXPECT_LE(fdMax, bound * 1.01) << c;
+    }
+}
+
+TEST(QuarticSpline, SymmetricKeysGiveASymmetricMotion)
+{
+    // Three knots: the 4N + 2 = 10 conditions fix the 10 coefficients, so the interpolant is unique; with
+    // mirror-symmetric data it must be mirror-symmetric, with zero velocity at the middle key.
+    const std::vector<double> t = {0, 1, 2};
+    Eigen::MatrixXd y(3, 1);
+    y << 0, 1, 0;
+    const QuarticSpline s(t, y);
+    // Symmetric data, symmetric spline: p(1 - u) = p(1 + u).
+    for (double u : {0.1, 0.37, 0.8})
+        EXPECT_NEAR(s.evaluate(1 - u)[0], s.evaluate(1 + u)[0], 1e-9) << u;
+    EXPECT_NEAR(s.evaluate(1.0, 1)[0], 0.0, 1e-9);
+}
+
+TEST(QuarticSpline, RejectsTooFewOrUnorderedKnots)
+{
+    Eigen::MatrixXd y2(2, 1), y3(3, 1);
+    y2 << 0, 1;
+    y3 << 0, 1, 2;
+    EXPECT_THROW(QuarticSpline({0, 1}, y2), InputError);
+    EXPECT_THROW(QuarticSpline({0, 1, 1}, y3), InputError);
+    EXPECT_THROW(QuarticSpline({0, 2, 1}, y3), InputError);
+    y3(1, 0) = NAN;
+    EXPECT_THROW(QuarticSpline({0, 1, 2}, y3), InputError);
+}
+
+namespace
+{
+planners::KeyframeRequest smallThrow()
+{
+    planners::KeyframeRequest r;
+    r.source = "test.json";
+    r.frames = {{"start", 0.0, {}},
+                {"back", 0.6, {{"RSP", 0.6}, {"REB", -1.2}}},
+                {"release", 0.9, {{"RSP", -0.6}, {"REB", -0.6}}},
+                {"end", 1.5, {}}};
+    r.releaseFrame = "release";
+    return r;
+}
+}  // namespace
+
+TEST(KeyframePlanner, SamplesPassThroughTheKeyPosesAndReleaseThere)
+{
+    const auto& m = hubo();
+    const collision::CollisionModel cm(m);
+    const auto kp = planners::planKeyframeThrow(m, cm, smallThrow());
+    const auto& p = kp.plan;
+    ASSERT_EQ(kp.keySamples.size(), 4u);
+    const int rsp = m.qIndex("RSP"), reb = m.qIndex("REB");
+    EXPECT_NEAR(p.q[static_cast<size_t>(kp.keySamples[1])][rsp], 0.6, 1e-9);
+    EXPECT_NEAR(p.q[static_cast<size_t>(kp.keySamples[2])][reb], -0.6, 1e-9);
+    EXPECT_NEAR(p.times[static_cast<size_t>(kp.keySamples[2])], 0.9 - kp.timeOffset, 1e-12);
+    EXPECT_EQ(p.release.sample, kp.keySamples[2]);
+    EXPECT_GT(p.release.speed, 0.5);
+    // Untouched joints stay at home; the moving ones are listed.
+    EXPECT_NEAR(p.q[static_cast<size_t>(kp.keySamples[2])][m.qIndex("WST")], m.homeConfiguration()[m.qIndex("WST")], 1e-12);
+    EXPECT_EQ(p.groupJoints, (std::vector<std::string>{"RSP", "REB"}));
+    // The exported release agrees with the FK finite difference of the samples, and the checks are recomputed.
+    const int ee = m.linkIndex("ball");
+    EXPECT_LT((planners::ballVelocity(m, p.times, p.q, p.base, ee, p.release.sample) - p.release.velocity).norm(), 1e-12);
+    EXPECT_TRUE(p.checks.withinPositionLimits);
+    EXPECT_GT(p.checks.maxVelocityRatio, 0);
+}
+
+TEST(KeyframePlanner, WristBoostAddsAlongTheReleaseAndKeepsTheJointsOnlySpeed)
+{
+    const auto& m = hubo();
+    const collision::CollisionModel cm(m);
+    auto r = smallThrow();
+    const auto a = planners::planKeyframeThrow(m, cm, r);
+    r.wristBoost = 3.0;
+    const auto b = planners::planKeyframeThrow(m, cm, r);
+    EXPECT_DOUBLE_EQ(a.plan.release.speed, b.plan.release.speed);
+    EXPECT_NEAR(b.plan.boostedVelocity.norm(), a.plan.release.speed + 3.0, 1e-12);
+    EXPECT_NEAR(b.plan.boostedVelocity.normalized().dot(a.plan.release.velocity.normalized()), 1.0, 1e-12);
+    EXPECT_GT(b.plan.flight.landing.head<2>().norm(), a.plan.flight.landing.head<2>().norm());
+}
+
+TEST(KeyframePlanner, BadRequestsNameTheFieldAndWhy)
+{
+    const auto& m = hubo();
+    auto expectError = [&](const planners::KeyframeRequest& r, const std::string& needle) {
+        try
+        {
+            planners::validateKeyframes(m, r);
+            ADD_FAILURE() << "no error for " << needle;
+        }
+        catch (const InputError& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("test.json"), std::string::npos) << e.what();
+        }
+    };
+    auto r = smallThrow();
+    r.frames[1].joints["XYZ"] = 0.1;
+    expectError(r, "frames[1] ('back').joints.XYZ: not a joint");
+    r = smallThrow();
+    r.frames[2].time = 0.6;
+    expectError(r, "frames[2] ('release').time");
+    r = smallThrow();
+    r.frames[1].joints["RSP"] = NAN;
+    expectError(r, "joints.RSP: not a finite number");
+    r = smallThrow();
+    r.frames[1].joints["REB"] = 1.0;
+    expectError(r, "joints.REB: 1 rad is outside the joint's limits");
+    r = smallThrow();
+    r.releaseFrame = "nope";
+    expectError(r, "no key frame is named 'nope'");
+    r = smallThrow();
+    r.releaseTime = 0.5;
+    expectError(r, "release: give either");
+    r = smallThrow();
+    r.frames.resize(2);
+    expectError(r, "at least 3 key frames");
+}

@@ -1,0 +1,132 @@
+// `throwkit throw keyframe`: the shipped overhand throw (every check true), the files it writes, the flight
+// from the exported release state, the wrist boost, and bad key-frame files (exit 2 naming file and field).
+#include "../common/cli_runner.hpp"
+
+#include <throwkit/planners/ballistics.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using throwkit::test::runCli;
+
+namespace
+{
+const std::string kOverhand = std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/overhand_keyframes.json";
+
+Eigen::Vector3d vec3(const nlohmann::json& j)
+{
+    return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+std::string writeTemp(const std::string& name, const std::string& text)
+{
+    const std::string path = std::string(THROWKIT_BINARY_DIR) + "/kf_test_" + name + ".json";
+    std::ofstream(path) << text;
+    return path;
+}
+}  // namespace
+
+TEST(KeyframeCli, ShippedOverhandThrowPassesEveryCheckAndWritesEveryFile)
+{
+    const std::string out = std::string(THROWKIT_BINARY_DIR) + "/test-keyframe-out";
+    std::filesystem::remove_all(out);
+    const auto r = runCli("throw keyframe " + kOverhand + " -o " + out + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    const auto& c = plan["checks"];
+    EXPECT_TRUE(c["self_collision_free"].get<bool>());
+    EXPECT_TRUE(c["within_position_limits"].get<bool>());
+    EXPECT_LE(c["max_velocity_ratio"].get<double>(), 1.0);
+    EXPECT_LE(c["max_torque_ratio"].get<double>(), 1.0);
+    EXPECT_GE(c["zmp_min_margin"].get<double>(), 0.0);
+    EXPECT_GE(c["com_min_margin"].get<double>(), 0.0);
+    EXPECT_TRUE(c["all_passed"].get<bool>());
+    // Overhand: the ball is above the shoulder at release; a throw worth shipping (the paper's did 4.8 m/s).
+    EXPECT_GT(plan["release"]["position"][2].get<double>(), 1.0);
+    EXPECT_GT(plan["release"]["speed"].get<double>(), 4.0);
+    for (const char* f : {"plan.json", "trajectory.csv", "trajectory.traj", "samples.csv", "skeleton.csv", "flight.csv",
+                          "ball_speed.png", "joint_velocities.png", "joint_torques.png", "balance.png", "filmstrip.png",
+                          "flight.png"})
+        EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+    // The same plan on disk; the samples file has one row per sample.
+    const auto disk = nlohmann::json::parse(std::ifstream(out + "/plan.json"));
+    EXPECT_EQ(disk["release"]["speed"], plan["release"]["speed"]);
+    std::ifstream samples(out + "/samples.csv");
+    size_t rows = 0;
+    for (std::string line; std::getline(samples, line);)
+        ++rows;
+    EXPECT_EQ(rows, plan["trajectory"]["samples"].get<size_t>() + 1);
+    std::filesystem::remove_all(out);
+}
+
+TEST(KeyframeCli, BallFlownFromTheExportedReleaseStateLandsWherePlanJsonSays)
+{
+    for (const std::string boost : {"0", "3.0"})
+    {
+        const auto r = runCli("throw keyframe " + kOverhand + " --wrist-boost " + boost + " --json");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const auto plan = nlohmann::json::parse(r.out);
+        const auto& rel = plan["release"];
+        const Eigen::Vector3d p = vec3(rel["position"]), v = vec3(rel["velocity_with_wrist_boost"]);
+        // Joints-only and boosted release reported apart: the boost adds exactly its speed along the release.
+        EXPECT_NEAR(v.norm(), rel["speed"].get<double>() + std::stod(boost), 1e-9);
+        EXPECT_DOUBLE_EQ(rel["joints_only_speed"].get<double>(), rel["speed"].get<double>());
+        const throwkit::planners::Flight f = throwkit::planners::fly(p, v, 0.0, throwkit::planners::BallModel{});
+        ASSERT_TRUE(f.reached);
+        EXPECT_LT((f.landing - vec3(plan["ball"]["landing"])).norm(), 1e-6);
+        const double travelled = (f.landing - p).head<2>().norm();
+        if (plan["ball"]["crosses_plate"].get<bool>())
+            EXPECT_GE(travelled, plan["ball"]["plate_distance"].get<double>());
+        else
+            EXPECT_LT(travelled, plan["ball"]["plate_distance"].get<double>() + 0.3);
+    }
+}
+
+TEST(KeyframeCli, BadFilesExitTwoNamingFileAndField)
+{
+    const std::string ok = R"("release": "r", "frames": [{"name": "a", "time": 0}, {"name": "r", "time": 0.5,
+        "joints": {"RSP": -0.5}}, {"name": "b", "time": 1.0}])";
+    struct Case
+    {
+        std::string name, text, needle;
+    };
+    const std::vector<Case> cases = {
+        {"notjson", "{", "not valid JSON"},
+        {"unknownfield", "{" + ok + R"(, "speed": 3})", "unknown field 'speed'"},
+        {"unknownjoint", R"({"release": "r", "frames": [{"time": 0}, {"name": "r", "time": 0.5, "joints": {"RXX": 0}},
+            {"time": 1}]})", "frames[1] ('r').joints.RXX: not a joint"},
+        {"times", R"({"release": "r", "frames": [{"time": 0}, {"name": "r", "time": 0.5}, {"time": 0.5}]})",
+         "frames[2].time"},
+        {"infinite", R"({"release": "r", "frames": [{"time": 0}, {"name": "r", "time": 0.5, "joints": {"RSP": 1e999}},
+            {"time": 1}]})", "number overflow parsing '1e999'"},
+        {"string", R"({"release": "r", "frames": [{"time": "0"}, {"name": "r", "time": 0.5}, {"time": 1}]})",
+         "frames[0].time: expected a number"},
+        {"limits", R"({"release": "r", "frames": [{"time": 0}, {"name": "r", "time": 0.5, "joints": {"REB": 2.0}},
+            {"time": 1}]})", "joints.REB: 2 rad is outside the joint's limits"},
+        {"norelease", R"({"frames": [{"time": 0}, {"name": "r", "time": 0.5}, {"time": 1}]})", "release: missing"},
+        {"badrelease", "{" + ok.substr(0, 12) + "x" + ok.substr(13) + "}", "no key frame is named 'x'"},
+        {"twoframes", R"({"release": {"time": 0.2}, "frames": [{"time": 0}, {"time": 0.5}]})", "at least 3 key frames"},
+    };
+    for (const auto& c : cases)
+    {
+        const std::string path = writeTemp(c.name, c.text);
+        const auto r = runCli("throw keyframe " + path);
+        EXPECT_EQ(r.exitCode, 2) << c.name << "\n" << r.err;
+        EXPECT_FALSE(r.crashed) << c.name;
+        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.name << ": " << r.err;
+        EXPECT_NE(r.err.find(path), std::string::npos) << c.name << ": " << r.err;
+        std::filesystem::remove(path);
+    }
+    const auto missing = runCli("throw keyframe /nonexistent/keys.json");
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find("/nonexistent/keys.json"), std::string::npos);
+    const auto neg = runCli("throw keyframe " + kOverhand + " --wrist-boost -1");
+    EXPECT_EQ(neg.exitCode, 2);
+    EXPECT_NE(neg.err.find("--wrist-boost"), std::string::npos);
+    const auto step = runCli("throw keyframe " + kOverhand + " --step");
+    EXPECT_EQ(step.exitCode, 2);
+    EXPECT_NE(step.err.find("--step"), std::string::npos);
+}
