@@ -27,9 +27,12 @@ const char* kHuboTrajOrder[40] = {"RHY", "RHR", "RHP", "RKN", "RAP", "RAR", "LHY
                                   "LSR", "LSY", "LEB", "LWY", "LWR", "LWP", "NKY", "NK1", "NK2", "WST",
                                   "RF1", "RF2", "RF3", "RF4", "RF5", "LF1", "LF2", "LF3", "LF4", "LF5"};
 
-/// Draw the figures with Debian's matplotlib; a missing python is a warning, not an error.
+/// Draw the figures with Debian's matplotlib; a missing python is a warning, not an error. THROWKIT_NO_FIGURES=1
+/// in the environment skips them (batch runs such as scripts/table1.py).
 void drawFigures(const std::string& dir)
 {
+    if (const char* no = std::getenv("THROWKIT_NO_FIGURES"); no && std::string(no) == "1")
+        return;
     const std::string script = std::string(THROWKIT_SOURCE_DIR) + "/scripts/plot_throw.py";
     std::error_code ec;
     if (!fs::exists(script, ec) || !fs::exists("/usr/bin/python3", ec))
@@ -111,6 +114,7 @@ nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPl
         {"request", request},
         {"release",
          {{"time", r.time},
+          {"sample", r.sample},
           {"position", vec(r.position)},
           {"velocity", vec(r.velocity)},
           {"speed", r.speed},

@@ -14,6 +14,14 @@ endif()
 if(THROWKIT_HAVE_THROW_PLANNER)
   # The key-frame throw needs no map.
   throwkit_add_test(test_keyframe SOURCES test_keyframe.cpp LIBS throwkit::planners)
-  throwkit_add_test(test_keyframe_cli SOURCES test_keyframe_cli.cpp LIBS throwkit::planners nlohmann_json::nlohmann_json)
+  throwkit_add_test(test_keyframe_cli SOURCES test_keyframe_cli.cpp LIBS throwkit::planners nlohmann_json::nlohmann_json
+    PROPERTIES FIXTURES_REQUIRED srm_test_map)
   add_dependencies(test_keyframe_cli throwkit_cli)
+endif()
+if(THROWKIT_HAVE_THROW_PLANNER)
+  # scripts/table1.py on 2 seeds: its numbers must equal those of the plans it ran (Debian's python3).
+  add_test(NAME table1_script
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/planners/test_table1.py ${PROJECT_BINARY_DIR}/throwkit
+            ${PROJECT_BINARY_DIR}/test-srm-cache ${PROJECT_BINARY_DIR}/test-table1)
+  set_tests_properties(table1_script PROPERTIES FIXTURES_REQUIRED srm_test_map TIMEOUT 300)
 endif()

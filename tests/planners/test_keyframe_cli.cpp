@@ -64,7 +64,8 @@ TEST(KeyframeCli, ShippedOverhandThrowPassesEveryCheckAndWritesEveryFile)
 
 TEST(KeyframeCli, BallFlownFromTheExportedReleaseStateLandsWherePlanJsonSays)
 {
-    for (const std::string boost : {"0", "3.0"})
+    // 0: joints only; 3.0: the paper's spring-loaded wrist; 6.0: enough to carry the ball past the plate.
+    for (const std::string boost : {"0", "3.0", "6.0"})
     {
         const auto r = runCli("throw keyframe " + kOverhand + " --wrist-boost " + boost + " --json");
         ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -82,7 +83,32 @@ TEST(KeyframeCli, BallFlownFromTheExportedReleaseStateLandsWherePlanJsonSays)
             EXPECT_GE(travelled, plan["ball"]["plate_distance"].get<double>());
         else
             EXPECT_LT(travelled, plan["ball"]["plate_distance"].get<double>() + 0.3);
+        if (boost == "6.0")
+            EXPECT_TRUE(plan["ball"]["crosses_plate"].get<bool>()) << travelled;
+        if (boost == "0")
+            EXPECT_FALSE(plan["ball"]["crosses_plate"].get<bool>()) << travelled;
     }
+}
+
+TEST(FirstPitch, BallFlownFromTheExportedReleaseStateReachesThePlate)
+{
+    // The first pitch (run.sh): home plate 9.22 m ahead at 0.8 m, 45 deg. When this build's planner reaches
+    // it, the exported release state must carry the ball to the plate; when it cannot, it must say so (exit 1)
+    // with the speed the target needs.
+    const std::string cache = std::string(THROWKIT_BINARY_DIR) + "/test-srm-cache";
+    const auto r = runCli("throw plan --target 9.22,0,0.8 --elevation-deg 45 --seed 1 --cache-dir " + cache + " --json");
+    if (r.exitCode == 1)
+    {
+        EXPECT_NE(r.err.find("the target needs about"), std::string::npos) << r.err;
+        GTEST_SKIP() << "the first pitch is out of this planner's reach: " << r.err;
+    }
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    const Eigen::Vector3d p = vec3(plan["release"]["position"]), v = vec3(plan["release"]["velocity_with_wrist_boost"]);
+    const throwkit::planners::Flight f = throwkit::planners::fly(p, v, 0.8, throwkit::planners::BallModel{});
+    ASSERT_TRUE(f.reached);
+    EXPECT_NEAR(f.landing.x(), 9.22, 0.25);
+    EXPECT_TRUE(plan["ball"]["crosses_plate"].get<bool>());
 }
 
 TEST(KeyframeCli, BadFilesExitTwoNamingFileAndField)
