@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Table I of Lofaro et al. 2012 (seed 002), reproduced from runs of our planners.
 
-usage: table1.py [--throwkit build/throwkit] [--plans 100] [--speed 4.9] [--elevation-deg 45]
+usage: table1.py [--throwkit build/throwkit] [--plans 100] [--speed 4.9] [--also-speed 3.0] [--elevation-deg 45]
                  [--keyframes robots/hubo_khr4/overhand_keyframes.json] [--wrist-boost 3.0]
                  [--cache-dir DIR] [--runs DIR] [-o results/table1.md]
 
@@ -209,6 +209,8 @@ def main(argv):
     ap.add_argument("--throwkit", default=os.path.join(ROOT, "build", "throwkit"))
     ap.add_argument("--plans", type=int, default=100, help="seeded SRM plans per row (default 100)")
     ap.add_argument("--speed", type=float, default=4.9, help="SRM release speed [m/s] (default: the paper's 4.9)")
+    ap.add_argument("--also-speed", type=float, action="append", default=None,
+                    help="more SRM arm-and-waist rows at these speeds (default 3.0; 0 = none)")
     ap.add_argument("--elevation-deg", type=float, default=45.0)
     ap.add_argument("--keyframes", default=os.path.join(ROOT, "robots", "hubo_khr4", "overhand_keyframes.json"))
     ap.add_argument("--wrist-boost", type=float, default=3.0, help="the spring-loaded wrist row's boost (paper: 3.0)")
@@ -224,9 +226,15 @@ def main(argv):
     kf = [tk, "throw", "keyframe", args.keyframes]
 
     rows = []
-    r = Row("srm_arm", "SRM, arm and waist (right_arm_waist)", "srm")
+    r = Row("srm_arm", "SRM, arm and waist (right_arm_waist), %.1f m/s" % args.speed, "srm")
     plan_row(r, args, srm, seeds, args.runs)
     rows.append(r)
+    for v in [v for v in (args.also_speed if args.also_speed is not None else [3.0]) if v > 0]:
+        r = Row("srm_arm_%g" % v, "SRM, arm and waist (right_arm_waist), %.1f m/s" % v, None)
+        cmd = list(srm)
+        cmd[cmd.index("--speed") + 1] = str(v)
+        plan_row(r, args, cmd, seeds, args.runs)
+        rows.append(r)
 
     r = Row("srm_whole_body", "SRM, whole body", None)
     ok, why = probe_whole_body(tk)
@@ -266,7 +274,7 @@ def main(argv):
             for row in rows}
     jpath = os.path.splitext(args.output)[0] + ".json"
     with open(jpath + ".tmp", "w") as f:
-        json.dump({"runs": os.path.abspath(args.runs), "rows": data}, f, indent=2)
+        json.dump({"runs": shown([os.path.abspath(args.runs)]), "rows": data}, f, indent=2)
     os.replace(jpath + ".tmp", jpath)
     print("wrote %s and %s (plans under %s)" % (args.output, jpath, args.runs), file=sys.stderr)
     return 0

@@ -25,7 +25,7 @@ def main(tk, cache, work):
     shutil.rmtree(work, ignore_errors=True)
     runs, out = os.path.join(work, "runs"), os.path.join(work, "table1.md")
     r = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "table1.py"), "--throwkit", tk,
-                        "--plans", "2", "--speed", "3.0", "--cache-dir", cache, "--runs", runs, "-o", out],
+                        "--plans", "2", "--speed", "3.0", "--also-speed", "0", "--cache-dir", cache, "--runs", runs, "-o", out],
                        capture_output=True, text=True)
     if r.returncode != 0:
         fail("table1.py exited %d: %s" % (r.returncode, r.stderr))
