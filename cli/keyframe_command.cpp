@@ -197,12 +197,9 @@ void registerKeyframeCommand(CLI::App& app)
                         r.time, r.speed, r.elevation / kDeg, r.azimuth / kDeg);
             if (req.wristBoost > 0)
                 std::printf("; %.3f m/s with the %.2f m/s wrist boost", p.boostedVelocity.norm(), req.wristBoost);
-            std::printf("\nchecks: collision-free %s, position limits %s, velocity ratio %.3f (%s), torque ratio %.3f "
-                        "(%s), ZMP margin %.4f m, CoM margin %.4f m: %s\n",
-                        p.checks.selfCollisionFree ? "yes" : "NO", p.checks.withinPositionLimits ? "yes" : "NO",
-                        p.checks.maxVelocityRatio, p.checks.maxVelocityJoint.c_str(), p.checks.maxTorqueRatio,
-                        p.checks.maxTorqueJoint.c_str(), p.checks.zmpMinMargin, p.checks.comMinMargin,
-                        p.checks.allPassed() ? "all passed" : "NOT all passed");
+            std::printf("\n");
+            printChecks(p.checks);
+            std::printf("%s\n", p.checks.allPassed() ? "every check passed" : "NOT every check passed");
             std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
                         p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
             if (!a.out.empty())

@@ -226,11 +226,7 @@ void registerThrowCommands(CLI::App& app)
             const auto& r = p.release;
             std::printf("release at t = %.3f s: %.3f m/s at %.2f deg elevation, %.2f deg azimuth (requested %.3f m/s)\n",
                         r.time, r.speed, r.elevation / kDeg, r.azimuth / kDeg, p.requestedVelocity.norm());
-            std::printf("checks: collision-free %s, position limits %s, velocity ratio %.3f (%s), torque ratio %.3f "
-                        "(%s), ZMP margin %.4f m, CoM margin %.4f m\n",
-                        p.checks.selfCollisionFree ? "yes" : "NO", p.checks.withinPositionLimits ? "yes" : "NO",
-                        p.checks.maxVelocityRatio, p.checks.maxVelocityJoint.c_str(), p.checks.maxTorqueRatio,
-                        p.checks.maxTorqueJoint.c_str(), p.checks.zmpMinMargin, p.checks.comMinMargin);
+            printChecks(p.checks);
             std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
                         p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
             if (!a.out.empty())

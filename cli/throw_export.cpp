@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -55,6 +56,14 @@ nlohmann::json vec(const Eigen::Vector3d& v)
 nlohmann::json num(double v)
 {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+void printChecks(const planners::PlanChecks& c)
+{
+    std::printf("checks: collision-free %s, position limits %s, velocity ratio %.3f (%s), torque ratio %.3f "
+                "(%s), ZMP margin %.4f m, CoM margin %.4f m\n",
+                c.selfCollisionFree ? "yes" : "NO", c.withinPositionLimits ? "yes" : "NO", c.maxVelocityRatio,
+                c.maxVelocityJoint.c_str(), c.maxTorqueRatio, c.maxTorqueJoint.c_str(), c.zmpMinMargin, c.comMinMargin);
 }
 
 std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan)

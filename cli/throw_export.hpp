@@ -24,6 +24,9 @@ nlohmann::json num(double v);
 nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPlan& plan, const nlohmann::json& request,
                              double rateHz, bool drag);
 
+/// Print the one-line summary of the checks on stdout ("checks: collision-free yes, ...").
+void printChecks(const planners::PlanChecks& c);
+
 /// trajectory.csv (interfaces.md): t, the root's world pose, every actuated joint.
 std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan);
 
