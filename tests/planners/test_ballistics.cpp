@@ -99,3 +99,30 @@ TEST(Ballistics, UnreachableTargetsGiveNaN)
     // A ball thrown down from below the height never reaches it.
     EXPECT_FALSE(fly({0, 0, 0}, {1, 0, -1}, 1.0, vacuum()).reached);
 }
+
+TEST(Ballistics, FlightPathStartsAtTheReleaseAndEndsAtTheLanding)
+{
+    // The path fly() records (flight.csv, the flight figure): from the release to the crossing, every 0.01 s.
+    for (const bool drag : {false, true})
+    {
+        BallModel ball = vacuum();
+        ball.drag = drag;
+        const Eigen::Vector3d p0(0.1, -0.4, 1.2), v0(5.0, 0.2, 4.0);
+        std::vector<Eigen::Vector4d> path;
+        const Flight f = fly(p0, v0, 0.0, ball, 1e-4, 20.0, &path, 0.01);
+        ASSERT_TRUE(f.reached);
+        ASSERT_GT(path.size(), 50u);
+        EXPECT_LT((path.front().tail<3>() - p0).norm(), 1e-12);
+        EXPECT_NEAR(path.back()[0], f.time, 1e-12);
+        EXPECT_LT((path.back().tail<3>() - f.landing).norm(), 1e-12);
+        for (size_t i = 1; i < path.size(); ++i)
+            EXPECT_GT(path[i][0], path[i - 1][0]);
+        // Vacuum: every point on the parabola.
+        if (!drag)
+            for (const auto& q : path)
+                EXPECT_NEAR(q[3], p0.z() + v0.z() * q[0] - 0.5 * ball.gravity * q[0] * q[0], 1e-9);
+        // Without a path the flight is the same.
+        const Flight g = fly(p0, v0, 0.0, ball);
+        EXPECT_EQ(g.landing, f.landing);
+    }
+}

@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using throwkit::test::runCli;
 
@@ -54,11 +57,41 @@ TEST(KeyframeCli, ShippedOverhandThrowPassesEveryCheckAndWritesEveryFile)
     // The same plan on disk; the samples file has one row per sample.
     const auto disk = nlohmann::json::parse(std::ifstream(out + "/plan.json"));
     EXPECT_EQ(disk["release"]["speed"], plan["release"]["speed"]);
+    // samples.csv (what the figures draw) holds the checks' own numbers: its peak velocity and torque ratios
+    // are plan.json's.
     std::ifstream samples(out + "/samples.csv");
+    std::string header;
+    std::getline(samples, header);
+    std::vector<std::string> cols;
+    for (std::stringstream hs(header); std::getline(hs, cols.emplace_back(), ',');)
+        ;
+    cols.pop_back();
+    const auto names = plan["trajectory"]["joints"];
+    const auto vlim = plan["trajectory"]["velocity_limits"], elim = plan["exports"]["effort_limits"];
+    const auto checked = plan["checks"]["torque_checked_joints"].get<std::vector<std::string>>();
+    double vr = 0, tr = 0;
     size_t rows = 0;
-    for (std::string line; std::getline(samples, line);)
-        ++rows;
-    EXPECT_EQ(rows, plan["trajectory"]["samples"].get<size_t>() + 1);
+    for (std::string line; std::getline(samples, line); ++rows)
+    {
+        std::vector<std::string> f;
+        for (std::stringstream ls(line); std::getline(ls, f.emplace_back(), ',');)
+            ;
+        for (size_t k = 0; k < names.size(); ++k)
+        {
+            const std::string n = names[k].get<std::string>();
+            const size_t iv = std::find(cols.begin(), cols.end(), "v_" + n) - cols.begin();
+            const size_t it = std::find(cols.begin(), cols.end(), "tau_" + n) - cols.begin();
+            ASSERT_LT(iv, cols.size());
+            ASSERT_LT(it, cols.size());
+            if (vlim[k].get<double>() > 0)
+                vr = std::max(vr, std::fabs(std::stod(f[iv])) / vlim[k].get<double>());
+            if (elim[k].get<double>() > 0 && std::count(checked.begin(), checked.end(), n))
+                tr = std::max(tr, std::fabs(std::stod(f[it])) / elim[k].get<double>());
+        }
+    }
+    EXPECT_EQ(rows, plan["trajectory"]["samples"].get<size_t>());
+    EXPECT_NEAR(vr, c["max_velocity_ratio"].get<double>(), 1e-6);
+    EXPECT_NEAR(tr, c["max_torque_ratio"].get<double>(), 1e-6);
     std::filesystem::remove_all(out);
 }
 
