@@ -200,10 +200,7 @@ void registerKeyframeCommand(CLI::App& app)
             std::printf("\n");
             printChecks(p.checks);
             std::printf("%s\n", p.checks.allPassed() ? "every check passed" : "NOT every check passed");
-            std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
-                        p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
-            if (!a.out.empty())
-                std::printf("wrote %s/{plan.json, trajectory.csv, trajectory.traj}\n", a.out.c_str());
+            printLanding(p, a.out);
         }
     });
 }

@@ -227,10 +227,7 @@ void registerThrowCommands(CLI::App& app)
             std::printf("release at t = %.3f s: %.3f m/s at %.2f deg elevation, %.2f deg azimuth (requested %.3f m/s)\n",
                         r.time, r.speed, r.elevation / kDeg, r.azimuth / kDeg, p.requestedVelocity.norm());
             printChecks(p.checks);
-            std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
-                        p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
-            if (!a.out.empty())
-                std::printf("wrote %s/{plan.json, trajectory.csv, trajectory.traj}\n", a.out.c_str());
+            printLanding(p, a.out);
         }
     });
 }

@@ -66,6 +66,15 @@ void printChecks(const planners::PlanChecks& c)
                 c.maxVelocityJoint.c_str(), c.maxTorqueRatio, c.maxTorqueJoint.c_str(), c.zmpMinMargin, c.comMinMargin);
 }
 
+void printLanding(const planners::ThrowPlan& p, const std::string& dir)
+{
+    std::printf("ball lands at (%.3f, %.3f, %.3f) after %.3f s%s\n", p.flight.landing.x(), p.flight.landing.y(),
+                p.flight.landing.z(), p.flight.time, p.crossesPlate ? ", over the plate" : "");
+    if (!dir.empty())
+        std::printf("wrote %s/{plan.json, trajectory.csv, trajectory.traj, samples.csv, skeleton.csv, flight.csv}\n",
+                    dir.c_str());
+}
+
 std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan)
 {
     std::ostringstream s;

@@ -27,6 +27,9 @@ nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPl
 /// Print the one-line summary of the checks on stdout ("checks: collision-free yes, ...").
 void printChecks(const planners::PlanChecks& c);
 
+/// Print where the ball lands and, when `dir` is not empty, the files written there.
+void printLanding(const planners::ThrowPlan& plan, const std::string& dir);
+
 /// trajectory.csv (interfaces.md): t, the root's world pose, every actuated joint.
 std::string trajectoryCsv(const robots::Model& model, const planners::ThrowPlan& plan);
 
