@@ -230,3 +230,22 @@ TEST(KeyframePlanner, BadRequestsNameTheFieldAndWhy)
     r.frames.resize(2);
     expectError(r, "at least 3 key frames");
 }
+
+TEST(KeyframePlanner, ReleaseAtANamedTimeBetweenKeyFrames)
+{
+    const auto& m = hubo();
+    const collision::CollisionModel cm(m);
+    auto r = smallThrow();
+    r.releaseFrame.clear();
+    r.releaseTime = 0.8237;  // not on the 5 ms grid of the key times: the samples are shifted to put it on one
+    const auto kp = planners::planKeyframeThrow(m, cm, r);
+    const auto& p = kp.plan;
+    EXPECT_NEAR(p.times[static_cast<size_t>(p.release.sample)] + kp.timeOffset, 0.8237, 1e-9);
+    EXPECT_LE(kp.timeOffset, 0.0);
+    EXPECT_GT(kp.timeOffset, -0.005);
+    // The samples are the spline at their key-frame times; the lead-in before the first key rests there.
+    for (size_t i = 0; i < p.q.size(); i += 17)
+        EXPECT_LT((p.q[i] - kp.spline.evaluate(p.times[i] + kp.timeOffset)).cwiseAbs().maxCoeff(), 1e-12) << i;
+    EXPECT_LT((p.q.front() - m.homeConfiguration()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GE(p.times.back() + kp.timeOffset, 1.5 - 1e-9);
+}
