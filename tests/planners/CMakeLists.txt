@@ -12,7 +12,11 @@ if(THROWKIT_HAVE_THROW_PLANNER)
   add_dependencies(test_throw_cli throwkit_cli)
 endif()
 if(THROWKIT_HAVE_THROW_PLANNER)
-  # The key-frame throw needs no map.
+  throwkit_add_test(test_throw_long SOURCES test_throw_long.cpp LIBS throwkit::planners LABELS long
+    PROPERTIES FIXTURES_REQUIRED srm_test_map TIMEOUT 3000)
+endif()
+if(THROWKIT_HAVE_THROW_PLANNER)
+  # The key-frame throw needs no map; test_keyframe_cli's first-pitch case plans with the SRM one.
   throwkit_add_test(test_keyframe SOURCES test_keyframe.cpp LIBS throwkit::planners)
   throwkit_add_test(test_keyframe_cli SOURCES test_keyframe_cli.cpp LIBS throwkit::planners nlohmann_json::nlohmann_json
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
