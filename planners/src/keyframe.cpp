@@ -14,6 +14,8 @@ namespace throwkit::planners
 namespace
 {
 
+constexpr double kMaxDuration = 600.0;  ///< [s] longest key-frame motion accepted (120,000 samples at 200 Hz)
+
 std::string fmt(double v)
 {
     std::ostringstream s;
@@ -215,6 +217,12 @@ void validateKeyframes(const robots::Model& model, const KeyframeRequest& r)
     if (byName && std::none_of(r.frames.begin(), r.frames.end(),
                                [&](const KeyFrame& f) { return f.name == r.releaseFrame; }))
         throw InputError(src + ": release: no key frame is named '" + r.releaseFrame + "'");
+    if (byName && (r.frames.front().name == r.releaseFrame || r.frames.back().name == r.releaseFrame))
+        throw InputError(src + ": release: '" + r.releaseFrame +
+                         "' is the first or last key frame, where the motion rests; release at an inner one");
+    if (r.frames.back().time - r.frames.front().time > kMaxDuration)
+        throw InputError(src + ": frames: the key frames span " + fmt(r.frames.back().time - r.frames.front().time) +
+                         " s, more than " + fmt(kMaxDuration) + " s");
     if (byTime && !(r.releaseTime > r.frames.front().time && r.releaseTime < r.frames.back().time))
         throw InputError(src + ": release: the time " + fmt(r.releaseTime) + " s is not strictly between the first (" +
                          fmt(r.frames.front().time) + " s) and last (" + fmt(r.frames.back().time) + " s) key frames");
@@ -223,7 +231,7 @@ void validateKeyframes(const robots::Model& model, const KeyframeRequest& r)
     if (!(r.rateHz > 0) || r.rateHz > 10000)
         throw InputError(src + ": rate_hz: must be in (0, 10000] Hz");
     if (!std::isfinite(r.wristBoost) || r.wristBoost < 0)
-        throw InputError("--wrist-boost: must be a finite number >= 0 m/s");
+        throw InputError(src + ": wrist_boost (or --wrist-boost): must be a finite number >= 0 m/s");
 }
 
 KeyframePlan planKeyframeThrow(const robots::Model& model, const collision::CollisionModel& cm,

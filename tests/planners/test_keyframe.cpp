@@ -229,6 +229,18 @@ TEST(KeyframePlanner, BadRequestsNameTheFieldAndWhy)
     r = smallThrow();
     r.frames.resize(2);
     expectError(r, "at least 3 key frames");
+    r = smallThrow();
+    r.releaseFrame = "start";
+    expectError(r, "is the first or last key frame");
+    r = smallThrow();
+    r.frames.back().time = 1e9;
+    expectError(r, "frames: the key frames span");
+    r = smallThrow();
+    r.frames[1].rest = r.frames[2].rest = true;
+    expectError(r, "2 inner key frames rest, at most 1");
+    r = smallThrow();
+    r.wristBoost = -1;
+    expectError(r, "wrist_boost");
 }
 
 TEST(KeyframePlanner, ReleaseAtANamedTimeBetweenKeyFrames)
