@@ -21,6 +21,11 @@ target_compile_definitions(throwkit_cli_inputs PUBLIC $<$<TARGET_EXISTS:walking>
 target_link_libraries(throwkit_cli_inputs PUBLIC throwkit::robots nlohmann_json::nlohmann_json
   $<$<TARGET_EXISTS:walking>:throwkit::walking> PRIVATE throwkit_warnings)
 
+# Files every throw command writes (plan.json, trajectories, samples, figures), shared by `throw plan` and
+# `throw keyframe`.
+if("THROWKIT_HAVE_PLANNERS" IN_LIST THROWKIT_CLI_DEFS)
+  list(APPEND THROWKIT_CLI_SOURCES throw_export.cpp keyframe_command.cpp)
+endif()
 add_executable(throwkit_cli ${THROWKIT_CLI_SOURCES})
 set_target_properties(throwkit_cli PROPERTIES OUTPUT_NAME throwkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(throwkit_cli PRIVATE ${THROWKIT_CLI_DEFS} THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
