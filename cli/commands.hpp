@@ -18,5 +18,7 @@ void registerSrmCommands(CLI::App& app);
 void registerThrowCommands(CLI::App& app);
 /// `throw max-speed` (added under the `throw` command by registerThrowCommands).
 void registerMaxSpeedCommand(CLI::App* throwCommand);
+/// `throw keyframe` (after registerThrowCommands: it joins the `throw` group)
+void registerKeyframeCommand(CLI::App& app);
 
 }  // namespace throwkit::cli

@@ -97,8 +97,11 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
                                   const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
                                   const std::vector<robots::Transform>& bases,
                                   const std::vector<robots::Contacts>& contacts, int eeLink, double ballMass,
-                                  int carryUntil, double* legTorqueRatio, std::string* legTorqueJoint)
+                                  int carryUntil, double* legTorqueRatio, std::string* legTorqueJoint,
+                                  std::vector<SampleDynamics>* samples)
 {
+    if (samples)
+        samples->clear();
     PlanChecks c;
     c.selfCollisionFree = true;
     c.withinPositionLimits = true;
@@ -170,6 +173,16 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
             {
                 // The motion would need the ground to pull (f_z <= 0): no ZMP exists, balance is lost.
                 c.zmpMinMargin = -std::numeric_limits<double>::infinity();
+                if (samples)
+                {
+                    SampleDynamics& sd = samples->emplace_back();
+                    sd.velocity = v;
+                    sd.torque = Eigen::VectorXd::Constant(model.nq, std::numeric_limits<double>::quiet_NaN());
+                    sd.com = robots::centerOfMass(model, kin, carried);
+                    sd.zmp = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+                    sd.zmpMargin = -std::numeric_limits<double>::infinity();
+                    sd.comMargin = std::numeric_limits<double>::quiet_NaN();
+                }
                 continue;
             }
         }
@@ -185,6 +198,25 @@ PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::C
         {
             c.zmpMinMargin = std::min(c.zmpMinMargin, bs.zmpMargin);
             c.comMinMargin = std::min(c.comMinMargin, bs.comMargin);
+        }
+        if (samples)
+        {
+            SampleDynamics& sd = samples->emplace_back();
+            sd.velocity = v;
+            sd.torque = tau;
+            if (biped)
+            {
+                sd.com = bs.com;
+                sd.zmp = bs.zmp;
+                sd.zmpMargin = bs.zmpMargin;
+                sd.comMargin = bs.comMargin;
+                sd.support = bs.polygon;
+            }
+            else
+            {
+                sd.com = robots::centerOfMass(model, kin, carried);
+                sd.zmpMargin = sd.comMargin = std::numeric_limits<double>::quiet_NaN();
+            }
         }
     }
     if (!biped)
@@ -380,6 +412,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
             p.bases[i] = pelvis;
         }
         p.base = p.bases.front();
+        p.contacts = wp.contacts;
         // ---- release from the exported samples, with the base poses -----------------------------------------
         const Eigen::Vector3d Vw = ballVelocity(model, p.times, p.q, p.bases, ee, release);
         const Eigen::Vector3d armMeasured = Rr * arm.release.velocity;  // arm.release: standing frame, fixed base
@@ -414,7 +447,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
     p.checks = computeWholeBodyChecks(model, cm, p.times, p.q, p.bases, best.contacts, ee,
                                       req.carryBall ? req.ball.mass : 0.0, p.release.sample, &best.maxLegTorqueRatio,
                                       &best.maxLegTorqueJoint);
-    finishRelease(model, req, ee, p.release.sample, p);
+    evaluateRelease(model, p, ee, p.release.sample, req.ball, req.wristBoost, nullptr);
     p.timingMs["whole_body_checks"] = std::chrono::duration<double, std::milli>(Clock::now() - tChecks).count();
     p.timingMs["total"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (o.requireChecks && !p.checks.allPassed())

@@ -8,6 +8,7 @@
 #include <throwkit/planners/ballistics.hpp>
 #include <throwkit/planners/profile.hpp>
 #include <throwkit/planners/setup.hpp>
+#include <throwkit/robots/balance.hpp>
 #include <throwkit/robots/model.hpp>
 #include <throwkit/srm/map.hpp>
 
@@ -123,6 +124,7 @@ struct ThrowPlan
     robots::Transform base;          ///< world pose of the root link (fixed stance: constant)
     std::vector<robots::Transform> bases;  ///< per-sample root pose (whole-body plans); empty: `base` throughout
     const robots::Transform& baseAt(size_t i) const { return bases.empty() ? base : bases[i]; }
+    std::vector<robots::Contacts> contacts;  ///< per-sample feet on the ground (whole-body plans); empty: both
     std::vector<std::string> groupJoints;
     // Phases [first sample, last sample].
     int throwStart = 0, throwEnd = 0, holdStart = 0, holdEnd = 0;
@@ -157,12 +159,31 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
 /// the SRDF home pose (identity when the model has no left_sole/right_sole frames).
 robots::Transform standingBase(const robots::Model& model);
 
+/// What computeChecks() found at one sample (exported as samples.csv for the figures).
+struct SampleDynamics
+{
+    Eigen::VectorXd velocity, torque;                  ///< per actuated joint [rad/s], [N m] (legs: contact split)
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< world [m]
+    Eigen::Vector2d zmp = Eigen::Vector2d::Zero();     ///< world ground plane [m]
+    double zmpMargin = 0.0, comMargin = 0.0;           ///< signed distance to the support polygon [m]
+    std::vector<Eigen::Vector2d> support;              ///< support polygon, counter-clockwise [m]
+};
+
 /// Compute the checks of a sampled trajectory independently of how it was planned: computeWholeBodyChecks() with
 /// the constant base and, for a biped (left_sole, right_sole), both feet down.
 /// \param carryUntil ball (point mass at `ee`) carried until this sample (-1: never).
+/// \param samples    when given, receives what was found at every sample.
 PlanChecks computeChecks(const robots::Model& model, const collision::CollisionModel& cm,
                          const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
-                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil);
+                         const robots::Transform& base, int eeLink, double ballMass, int carryUntil,
+                         std::vector<SampleDynamics>* samples = nullptr);
+
+/// The release of a sampled plan at `releaseSample`, from FK of the exported samples (each with plan.baseAt(i)):
+/// fills plan.release,
+/// boostedVelocity (+ wristBoost along the release direction), ballSpeed, flight (down to the target's
+/// height, or the ground without a target), plateDistance and crossesPlate. Shared by every planner.
+void evaluateRelease(const robots::Model& model, ThrowPlan& plan, int eeLink, int releaseSample,
+                     const BallModel& ball, double wristBoost, const Eigen::Vector3d* target = nullptr);
 
 /// Ball-frame velocity at sample i by central differences of FK of the samples (world frame).
 Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
@@ -172,10 +193,5 @@ Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<doubl
 Eigen::Vector3d ballVelocity(const robots::Model& model, const std::vector<double>& times,
                              const std::vector<Eigen::VectorXd>& q, const std::vector<robots::Transform>& bases,
                              int eeLink, int i);
-
-/// The release state, ball flight and plate crossing of a sampled plan, from its exported samples (plan.times,
-/// plan.q, plan.baseAt(i)): release position and velocity by FK and central differences at releaseSample, the
-/// wrist boost, the ball speed per sample, the flight with req.ball down to the target height or the ground.
-void finishRelease(const robots::Model& model, const ThrowRequest& req, int ee, int releaseSample, ThrowPlan& plan);
 
 }  // namespace throwkit::planners

@@ -73,12 +73,14 @@ WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::Co
 /// limit (ContactDynamics: floating-base RNEA, the double-support split, the ball carried until carryUntil), the
 /// multibody ZMP and CoM margins to the support polygon of the feet in contact.
 /// \param[out] legTorqueRatio, legTorqueJoint optional: the peak over the leg joints alone.
+/// \param[out] samples optional: what was found at every sample (velocities, torques, CoM, ZMP, margins, polygon).
 PlanChecks computeWholeBodyChecks(const robots::Model& model, const collision::CollisionModel& cm,
                                   const std::vector<double>& times, const std::vector<Eigen::VectorXd>& q,
                                   const std::vector<robots::Transform>& bases,
                                   const std::vector<robots::Contacts>& contacts, int eeLink, double ballMass,
                                   int carryUntil, double* legTorqueRatio = nullptr,
-                                  std::string* legTorqueJoint = nullptr);
+                                  std::string* legTorqueJoint = nullptr,
+                                  std::vector<SampleDynamics>* samples = nullptr);
 
 /// The first failing check of plan.json, in words naming the limit ("velocity of RSP (1.20 x its limit)",
 /// "balance (ZMP 12 mm outside the support polygon)", ...); empty when all pass.
