@@ -137,7 +137,9 @@ TEST(LegIk, HuboRandomReachablePosesRoundTrip)
             for (int i = 0; i < m.nq; ++i)
             {
                 if (std::find(leg.qIndices().begin(), leg.qIndices().end(), i) == leg.qIndices().end())
+                {
                     EXPECT_EQ(q[i], m.homeConfiguration()[i]);
+                }
             }
         }
     }
