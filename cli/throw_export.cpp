@@ -142,6 +142,7 @@ nlohmann::json throwPlanJson(const robots::Model& model, const planners::ThrowPl
           {"speed_error", requested ? num((r.speed - req_v.norm()) / req_v.norm()) : nlohmann::json(nullptr)},
           {"direction_error_deg", requested ? num(angleErr) : nlohmann::json(nullptr)},
           {"velocity_with_wrist_boost", vec(plan.boostedVelocity)},
+          {"speed_with_wrist_boost", plan.boostedVelocity.norm()},
           {"joints_only_speed", r.speed}}},
         {"ball",
          {{"landing", vec(plan.flight.landing)},

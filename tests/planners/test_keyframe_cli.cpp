@@ -108,6 +108,7 @@ TEST(KeyframeCli, BallFlownFromTheExportedReleaseStateLandsWherePlanJsonSays)
         // Joints-only and boosted release reported apart: the boost adds exactly its speed along the release.
         EXPECT_NEAR(v.norm(), rel["speed"].get<double>() + std::stod(boost), 1e-9);
         EXPECT_DOUBLE_EQ(rel["joints_only_speed"].get<double>(), rel["speed"].get<double>());
+        EXPECT_NEAR(rel["speed_with_wrist_boost"].get<double>(), v.norm(), 1e-12);
         const throwkit::planners::Flight f = throwkit::planners::fly(p, v, 0.0, throwkit::planners::BallModel{});
         ASSERT_TRUE(f.reached);
         EXPECT_LT((f.landing - vec3(plan["ball"]["landing"])).norm(), 1e-6);
