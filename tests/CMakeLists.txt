@@ -1,4 +1,6 @@
 # Test tree mirrors the library folders (OMPL-style). Each folder adds its own GoogleTest executables.
+# Labels: long (./test.sh --long), external (../shared models), install, walking, threaded (runs threads: the
+# TSan stage, ./test.sh --sanitize thread), fuzz (libFuzzer runs, only in a THROWKIT_FUZZ tree: ./test.sh --fuzz).
 include(GoogleTest)
 set(THROWKIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout (third-party models)")
 
@@ -22,7 +24,7 @@ function(throwkit_add_test name)
   endif()
 endfunction()
 
-foreach(dir robots walking collision srm ik planners cli install)
+foreach(dir robots walking collision srm ik planners cli install fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt" AND NOT dir IN_LIST THROWKIT_EXCLUDE)
     add_subdirectory(${dir})
   endif()
