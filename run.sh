@@ -4,9 +4,9 @@
 # Extra arguments are passed to `throwkit throw plan`. Then plans the key-frame overhand throw into
 # results/keyframe_overhand/ and writes results/table1.md (scripts/table1.py, 100 seeded SRM plans per row).
 #
-# The first pitch needs about 9.5 m/s at 45 degrees. Until the whole-body planner (waist, torso lean, legs and
-# the step) lands, the arm-and-waist planner cannot reach that within the published joint limits; the job then
-# says so and plans the fastest throw this planner reaches reliably (3.0 m/s at 45 degrees) instead.
+# The first pitch needs about 9.5 m/s at 45 degrees. When the model cannot reach the plate within its limits
+# (today it cannot), the job says so, asks `throw max-speed` for the fastest whole-body throw with the step at
+# 45 degrees and its binding limit, and plans that throw instead (every check true).
 set -euo pipefail
 cd "$(dirname "$0")"
 ./scripts/install_deps.sh
@@ -26,10 +26,23 @@ first_pitch() {
     if [[ $rc -ne 1 ]]; then return $rc; fi
   fi
   echo
-  echo "The first pitch (home plate at 9.22 m, 45 degrees) is beyond this arm-and-waist planner within the"
-  echo "Hubo's published velocity and torque limits (see the reason above). Planning the fastest throw it reaches"
-  echo "reliably instead: 3.0 m/s at 45 degrees."
-  $tk throw plan --speed 3.0 --elevation-deg 45 -o "$out" "$@"
+  echo "The first pitch (home plate at 9.22 m, 45 degrees) is beyond the Hubo's published joint limits (the reason"
+  echo "is above). Searching the fastest whole-body throw with the step at 45 degrees (throw max-speed) ..."
+  local best speed rise limit
+  best=$($tk throw max-speed --elevation-deg 45 --mode whole_body --json)
+  speed=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m["speed"])' <<<"$best")
+  rise=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m.get("rise", 0.08))' <<<"$best")
+  limit=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m["binding_limit"])' <<<"$best")
+  echo "Fastest whole-body throw with the step: ${speed} m/s (binding limit: ${limit}). Planning it instead."
+  # max-speed reports the highest speed it planned with some seed; step down until the default seed plans too.
+  local s
+  for s in $(/usr/bin/python3 -c "v=float('$speed'); print(' '.join('%.3f' % (v - 0.05 * i) for i in range(8)))"); do
+    if $tk throw plan --speed "$s" --elevation-deg 45 --step --rise "$rise" -o "$out" "$@"; then
+      echo "results/first_pitch/: a ${s} m/s whole-body throw with the step, not the first pitch (needs about 9.5 m/s)."
+      return 0
+    fi
+  done
+  return 1
 }
 first_pitch "$@"
 # The key-frame baseline (seed 002 §III-D: the shipped overhand key frames) and Table I from runs of our planners.
