@@ -32,21 +32,6 @@ std::string fmt(double v, int precision = 3)
     return s.str();
 }
 
-/// Joints on the path from the root to a sole: their torques depend on how the ground reaction splits
-/// between the feet, which a fixed-pelvis inverse dynamics does not model (docs/design.md).
-std::vector<bool> legJoints(const robots::Model& model)
-{
-    std::vector<bool> leg(static_cast<size_t>(model.nq), false);
-    for (const char* sole : {"left_sole", "right_sole"})
-        for (int l = model.linkIndex(sole); l > 0; l = model.links[static_cast<size_t>(l)].parent)
-        {
-            const auto& j = model.joints[static_cast<size_t>(l)];
-            if (j.qIndex >= 0)
-                leg[static_cast<size_t>(j.qIndex)] = true;
-        }
-    return leg;
-}
-
 }  // namespace
 
 robots::Transform standingBase(const robots::Model& model)
@@ -248,8 +233,6 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     int releaseIndex = 0, holdStartIndex = 0, holdEndIndex = 0;
     double ikMs = 0;
     std::vector<Eigen::Vector3d> line;
-    const std::vector<bool> leg = legJoints(model);
-    Eigen::VectorXd v(model.nq), a(model.nq), tau(model.nq);
     Eigen::VectorXd stepLo(static_cast<Eigen::Index>(groupQ.size())), stepHi(static_cast<Eigen::Index>(groupQ.size()));
     Eigen::VectorXd vmaxGroup(static_cast<Eigen::Index>(groupQ.size()));
     for (size_t k = 0; k < groupQ.size(); ++k)
