@@ -129,12 +129,13 @@ double ascendSpeedCapacity(const robots::Model& model, robots::Data& data, const
     };
     robots::forwardKinematics(model, data, chain, q);
     const Eigen::Vector3d x0 = data.linkPose[static_cast<size_t>(link)].translation;
-    double best = evaluate();
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J3(3, n);
+    double c0 = evaluate();  // capacity at q; J holds its Jacobian
+    double best = c0;
     Eigen::VectorXd bestQ = q;
-    for (int it = 0; it < options.iterations && best < options.stopAt; ++it)
+    for (int it = 0; it < options.iterations; ++it)
     {
-        const double c0 = evaluate();
-        const Eigen::Matrix<double, 3, Eigen::Dynamic> J3 = J.topRows<3>();
+        J3 = J.topRows<3>();
         for (int c = 0; c < n; ++c)
         {
             const int k = idx[static_cast<size_t>(c)];
@@ -161,25 +162,24 @@ double ascendSpeedCapacity(const robots::Model& model, robots::Data& data, const
             robots::forwardKinematics(model, data, chain, q);
             robots::computeJacobian(model, data, link, subset, J);
             const Eigen::Vector3d e = x0 - data.linkPose[static_cast<size_t>(link)].translation;
-            const Eigen::Matrix<double, 3, Eigen::Dynamic> Jc = J.topRows<3>();
-            const Eigen::Matrix3d A = Jc * Jc.transpose() + 1e-8 * Eigen::Matrix3d::Identity();
-            step = Jc.transpose() * A.ldlt().solve(e);
+            J3 = J.topRows<3>();
+            const Eigen::Matrix3d A = J3 * J3.transpose() + 1e-8 * Eigen::Matrix3d::Identity();
+            step = J3.transpose() * A.ldlt().solve(e);
             for (int c = 0; c < n; ++c)
             {
                 const int k = idx[static_cast<size_t>(c)];
                 q[k] = std::clamp(q[k] + step[c], model.lowerLimits[k], model.upperLimits[k]);
             }
         }
-        robots::forwardKinematics(model, data, chain, q);
+        c0 = evaluate();  // also FK of q, for the drift
         const double drift = (data.linkPose[static_cast<size_t>(link)].translation - x0).norm();
-        const double c1 = evaluate();
-        if (drift < 1e-6 && c1 > best)
+        if (drift >= 1e-6)
+            break;  // the correction could not hold the point (a limit or a singularity): keep the best so far
+        if (c0 > best)
         {
-            best = c1;
+            best = c0;
             bestQ = q;
         }
-        else if (drift >= 1e-6)
-            break;  // the correction could not hold the point (a limit or a singularity): keep the best so far
     }
     q = bestQ;
     robots::forwardKinematics(model, data, chain, q);

@@ -3,8 +3,6 @@
 
 #include <Eigen/Core>
 
-#include <limits>
-
 namespace throwkit::ik
 {
 
@@ -47,7 +45,6 @@ struct CapacityAscentOptions
     double step = 0.02;       ///< largest joint change per step [rad]
     double gradientStep = 1e-5;  ///< forward-difference step [rad]
     int corrections = 3;      ///< damped least-squares corrections of the point after each step
-    double stopAt = std::numeric_limits<double>::infinity();  ///< stop once the capacity reaches this [m/s]
 };
 
 /// Self-motion towards a faster posture: gradient ascent of speedCapacity() along u in the null space of the
