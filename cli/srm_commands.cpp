@@ -274,7 +274,9 @@ void runBuild(const BuildArgs& a)
          {{"self_collision", stats.selfCollision},
           {"ground_collision", stats.groundCollision},
           {"world_collision", stats.worldCollision},
-          {"out_of_grid", stats.outOfGrid}}}};
+          {"out_of_grid", stats.outOfGrid},
+          {"leg_ik", stats.legFailures},
+          {"unbalanced", stats.unbalanced}}}};
     if (a.json)
     {
         printJson(out);
@@ -293,6 +295,9 @@ void runBuild(const BuildArgs& a)
                     static_cast<unsigned long long>(stats.groundCollision),
                     static_cast<unsigned long long>(stats.worldCollision),
                     static_cast<unsigned long long>(stats.skipped));
+    if (!hit && a.group == srm::kStanceGroup)
+        std::printf("  stance: %llu legs could not hold the soles, %llu static CoM outside the support polygon\n",
+                    static_cast<unsigned long long>(stats.legFailures), static_cast<unsigned long long>(stats.unbalanced));
 }
 
 /// Load a map; with --robot (or --group) given, also check it was built for that model (and group).

@@ -110,7 +110,9 @@ void registerThrowCommands(CLI::App& app)
     plan->add_flag("--min-speed-elevation", args->minSpeedElevation,
                    "with --target: use the elevation that needs the least speed");
     plan->add_option("--hold", args->hold, "time at the release speed, centred on the release [s] (default 0.1)");
-    plan->add_option("--group", args->group, "planning group (default right_arm_waist, the paper's)");
+    plan->add_option("--group", args->group,
+                     "planning group (default right_arm_waist, the paper's); whole_body_stance: whole-body throw from "
+                     "the stance-constrained map (arm, waist and torso lean, legs solved)");
     plan->add_option("--ee", args->ee, "end-effector frame that carries the ball (default ball)");
     plan->add_flag("--whole-body", args->wholeBody,
                    "whole-body throw: the pelvis leans forward over the release (hip pitch, legs solved by the stance), "
@@ -123,6 +125,8 @@ void registerThrowCommands(CLI::App& app)
     plan->add_option("--lean-duration", args->wb.leanDuration, "whole-body: time of the lean and rise, centred on the release [s] (default 0.35)");
     plan->add_flag("--keep-failed", args->keepFailed,
                    "whole-body: write and print the plan even when a check fails (exit 1 still reports it)");
+    plan->add_option("--lean-accel", args->wb.stanceLeanAcceleration,
+                     "whole_body_stance: largest torso-lean acceleration along the release line [rad/s^2] (default 10)");
     plan->add_option("--rise", args->wb.rise, "whole-body: leg drive, pelvis rise over the lean [m] (default 0.08)");
     plan->add_option("--com-hold", args->wb.comHold,
                      "whole-body: fraction of the CoM shift the pelvis translation cancels, 0..1 (default 0.6)");
@@ -146,7 +150,13 @@ void registerThrowCommands(CLI::App& app)
     plan->callback([args]() {
         const ThrowArgs& a = *args;
         setOmplLogLevel(a.logLevel);
-        const bool wholeBody = a.wholeBody || a.step;
+        const bool stanceGroup = a.group == srm::kStanceGroup;
+        if (stanceGroup && a.step)
+            throw InputError("--step: the whole_body_stance map holds standing poses (both feet down); plan the step "
+                             "with --whole-body --step on the right_arm_waist map");
+        const bool wholeBody = a.wholeBody || a.step || stanceGroup;
+        if (!(a.wb.stanceLeanAcceleration >= 0) || !std::isfinite(a.wb.stanceLeanAcceleration))
+            throw InputError("--lean-accel: must be a finite acceleration >= 0 rad/s^2");
         if (wholeBody && !(a.wb.comHold >= 0 && a.wb.comHold <= 1))
             throw InputError("--com-hold: must lie in [0, 1]");
         planners::ThrowRequest req;
@@ -206,8 +216,9 @@ void registerThrowCommands(CLI::App& app)
         req.wristBoost = a.wristBoost;
 
         const robots::Model model = loadRobot(a.robot);
-        if (!model.group(a.group))
-            throw InputError("--group: unknown planning group '" + a.group + "'");
+        if (!model.group(a.group) && !stanceGroup)
+            throw InputError("--group: unknown planning group '" + a.group + "' (an SRDF group or " +
+                             srm::kStanceGroup + ")");
         if (model.linkIndex(a.ee) < 0)
             throw InputError("--ee: unknown link '" + a.ee + "'");
         const collision::CollisionModel cm(model);
@@ -239,7 +250,8 @@ void registerThrowCommands(CLI::App& app)
             planners::WholeBodyOptions wo = a.wb;
             wo.step = a.step;
             wo.requireChecks = !a.keepFailed;
-            wbPlan = planners::planWholeBodyThrow(model, cm, map, req, wo);
+            wbPlan = stanceGroup ? planners::planStanceThrow(model, cm, map, req, wo)
+                                 : planners::planWholeBodyThrow(model, cm, map, req, wo);
         }
         const planners::ThrowPlan p = wholeBody ? wbPlan.plan : planners::planThrow(model, cm, map, req);
         nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
@@ -248,7 +260,8 @@ void registerThrowCommands(CLI::App& app)
             nlohmann::json contacts = nlohmann::json::array();
             for (const auto& c : wbPlan.contacts)
                 contacts.push_back(c.both() ? "double" : c.left ? "left" : "right");
-            out["whole_body"] = {{"step", a.step},
+            out["whole_body"] = {{"stance_map", stanceGroup},
+                                 {"step", a.step},
                                  {"step_length", a.step ? a.wb.stepOptions.length : 0.0},
                                  {"lean_forward_deg", a.wb.leanForward / kDeg},
                                  {"lean_back_deg", a.wb.leanBack / kDeg},

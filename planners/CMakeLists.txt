@@ -3,7 +3,7 @@ set(THROWKIT_PLANNERS_SOURCES src/ballistics.cpp src/profile.cpp)
 if(TARGET collision AND TARGET srm AND TARGET ik)
   find_package(ompl REQUIRED)
   list(APPEND THROWKIT_PLANNERS_SOURCES src/setup.cpp src/throw_planner.cpp src/keyframe.cpp src/stance.cpp
-    src/whole_body.cpp src/max_speed.cpp)
+    src/whole_body.cpp src/stance_throw.cpp src/max_speed.cpp)
   set(THROWKIT_HAVE_THROW_PLANNER ON PARENT_SCOPE)
   set(THROWKIT_HAVE_THROW_PLANNER ON)
 endif()

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -238,8 +239,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
 {
     const auto t0 = Clock::now();
     if (req.hasTarget)
-        throw InputError("--target: whole-body throws take a release velocity (--speed, --elevation-deg, "
-                         "--azimuth-deg); target mode is arm-only for now");
+        throw InputError("--target: planOnce takes a release velocity (target mode: planWithReplansAndTarget)");
     if (!(req.speed > 0) || !std::isfinite(req.speed))
         throw InputError("--speed: give a positive release speed in m/s");
     if (!(o.leanDuration > 0) || !(o.windUpDuration >= 0) || !(o.returnDuration > 0) || !std::isfinite(o.leanForward) ||
@@ -456,30 +456,104 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
 }
 }  // namespace
 
+namespace detail
+{
+WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRequest& req, const WholeBodyOptions& o,
+                                       const std::function<WholeBodyPlan(const ThrowRequest&)>& once)
+{
+    // Replan with the next seeds when a plan fails (another line, another release posture); the first failure's
+    // reason is the one reported.
+    auto withReplans = [&](const ThrowRequest& rq) {
+        std::string firstFailure;
+        for (int k = 0; k <= std::max(0, o.replans); ++k)
+        {
+            ThrowRequest r = rq;
+            r.seed = rq.seed + static_cast<std::uint64_t>(k);
+            try
+            {
+                WholeBodyPlan p = once(r);
+                p.plan.seed = r.seed;
+                return p;
+            }
+            catch (const InfeasibleError& e)
+            {
+                if (firstFailure.empty())
+                    firstFailure = e.what();
+            }
+        }
+        throw InfeasibleError(firstFailure);
+    };
+    if (!req.hasTarget)
+        return withReplans(req);
+
+    // ---- target mode: release solver <-> planner fixed point on the release point ----------------------------
+    if (!req.target.allFinite())
+        throw InputError("--target: not finite");
+    const int ee = model.linkIndex(req.ee);
+    if (ee < 0)
+        throw InputError("--ee: unknown link '" + req.ee + "'");
+    auto point = [](const Eigen::Vector3d& x) {
+        return "(" + fmt(x.x()) + ", " + fmt(x.y()) + ", " + fmt(x.z()) + ")";
+    };
+    if (req.target.x() < 0.0)
+        throw InfeasibleError("the target " + point(req.target) + " is behind the robot (x < 0); turn the robot to "
+                              "face it");
+    // First guess: the ball at home in the standing stance.
+    Eigen::Vector3d pr;
+    {
+        robots::Data d(model);
+        robots::forwardKinematics(model, d, model.homeConfiguration(), standingBase(model));
+        pr = d.linkPose[static_cast<size_t>(ee)].translation;
+    }
+    WholeBodyPlan best;
+    ThrowRequest r = req;
+    r.hasTarget = false;
+    for (int it = 0; it < 4; ++it)
+    {
+        const Eigen::Vector3d delta = req.target - pr;
+        if (delta.head<2>().norm() < 0.05)
+            throw InfeasibleError("the target " + point(req.target) + " is within 5 cm of the release point " +
+                                  point(pr) + " horizontally: no throw needed");
+        double speed = std::numeric_limits<double>::quiet_NaN(), e = req.elevation;
+        if (req.minimumSpeedElevation)
+            e = minimumSpeedElevation(pr, req.target, req.ball, &speed);
+        else
+            speed = releaseSpeedFor(pr, req.target, e, req.ball);
+        if (!std::isfinite(speed))
+            throw InfeasibleError("no ballistic solution: at " + fmt(e * 180 / M_PI, 1) +
+                                  " deg elevation the ball released at " + point(pr) + " cannot reach the target " +
+                                  point(req.target) + " (try --min-speed-elevation or a higher elevation)");
+        r.speed = std::max(1e-3, speed - req.wristBoost);
+        r.elevation = e;
+        r.azimuth = std::atan2(delta.y(), delta.x());
+        try
+        {
+            best = withReplans(r);
+        }
+        catch (const InfeasibleError& ex)
+        {
+            throw InfeasibleError("the target " + point(req.target) + " needs " + fmt(r.speed) + " m/s at " +
+                                  fmt(e * 180 / M_PI, 1) + " deg elevation from " + point(pr) + ": " + ex.what());
+        }
+        const Eigen::Vector3d next = best.plan.release.position;
+        const double moved = (next - pr).norm();
+        pr = next;
+        if (moved < 0.01)
+            break;
+    }
+    ThrowPlan& p = best.plan;
+    evaluateRelease(model, p, ee, p.release.sample, req.ball, req.wristBoost, &req.target);
+    return best;
+}
+}  // namespace detail
+
 WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
                                  const srm::SparseReachableMap& map, const ThrowRequest& req,
                                  const WholeBodyOptions& o)
 {
-    // Replan with the next seeds when a plan fails (another arm line, another release posture); the first
-    // failure's reason is the one reported.
-    std::string firstFailure;
-    for (int k = 0; k <= std::max(0, o.replans); ++k)
-    {
-        ThrowRequest r = req;
-        r.seed = req.seed + static_cast<std::uint64_t>(k);
-        try
-        {
-            WholeBodyPlan p = planOnce(model, cm, map, r, o);
-            p.plan.seed = r.seed;
-            return p;
-        }
-        catch (const InfeasibleError& e)
-        {
-            if (firstFailure.empty())
-                firstFailure = e.what();
-        }
-    }
-    throw InfeasibleError(firstFailure);
+    return detail::planWithReplansAndTarget(model, req, o, [&](const ThrowRequest& r) {
+        return planOnce(model, cm, map, r, o);
+    });
 }
 
 }  // namespace throwkit::planners

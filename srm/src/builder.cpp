@@ -2,9 +2,13 @@
 // sect. III-C); shard merging; atomic writes. Decisions in builder.hpp.
 #include "format.hpp"
 
+#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/balance.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
 #include <throwkit/srm/builder.hpp>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <atomic>
@@ -162,9 +166,42 @@ void shardRange(std::uint64_t samples, std::uint32_t shardIndex, std::uint32_t s
     end = at(static_cast<std::uint64_t>(shardIndex) + 1);
 }
 
+robots::Transform StanceFrame::pelvisAt(double pitch, double z) const
+{
+    robots::Transform T;
+    T.rotation = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    T.translation = pelvis.act(hip) - T.rotation * hip;
+    T.translation.z() += z;
+    return T;
+}
+
+StanceFrame stanceFrame(const robots::Model& model)
+{
+    const ik::WholeBodyIk wb(model);
+    StanceFrame f;
+    robots::Data d(model);
+    const Eigen::VectorXd home = model.homeConfiguration();
+    robots::forwardKinematics(model, d, home);
+    const int l = wb.leg(0).soleLink(), r = wb.leg(1).soleLink();
+    f.pelvis.translation =
+        -0.5 * (d.linkPose[static_cast<std::size_t>(l)].translation + d.linkPose[static_cast<std::size_t>(r)].translation);
+    robots::forwardKinematics(model, d, home, f.pelvis);
+    f.leftSole = d.linkPose[static_cast<std::size_t>(l)];
+    f.rightSole = d.linkPose[static_cast<std::size_t>(r)];
+    f.hip = 0.5 * (wb.leg(0).hipPoint() + wb.leg(1).hipPoint());
+    return f;
+}
+
 struct SrmBuilder::State
 {
     std::unique_ptr<collision::CollisionModel> cm;
+    // Stance maps (group kStanceGroup).
+    bool stance = false;
+    std::uint32_t armJoints = 0;  ///< sampled model joints; then the legs (solved), then pitch and z
+    std::vector<int> legQ;
+    ik::WholeBodyIk wbIk;
+    StanceFrame frame;
+    std::vector<Eigen::Vector2d> polygon;  ///< support polygon of both soles (they never move)
     int eeLink = -1;
     robots::Chain chain;
     Eigen::VectorXd fixedQ;
@@ -178,18 +215,51 @@ SrmBuilder::SrmBuilder(const robots::Model& model, BuildOptions options)
 {
     const BuildOptions& o = options_;
     State& S = *state_;
-    const robots::Group* group = model.group(o.group);
+    S.stance = o.group == kStanceGroup;
+    const robots::Group* group = model.group(S.stance ? o.stance.armGroup : o.group);
     if (group == nullptr)
     {
         std::string names;
         for (const auto& g : model.groups)
             names += (names.empty() ? "" : ", ") + g.name;
-        throw InputError("srm build: group '" + o.group + "' is not a planning group of robot '" + model.name +
-                         "' (its SRDF groups: " + (names.empty() ? "none" : names) + ")");
+        throw InputError("srm build: group '" + (S.stance ? o.stance.armGroup : o.group) +
+                         "' is not a planning group of robot '" + model.name + "' (its SRDF groups: " +
+                         (names.empty() ? "none" : names) + (S.stance ? "" : std::string(", or ") + kStanceGroup) +
+                         ")");
     }
     if (group->qIndices.empty())
         throw InputError("srm build: group '" + o.group + "' has no actuated joints to sample");
     groupQ_ = group->qIndices;
+    S.armJoints = static_cast<std::uint32_t>(groupQ_.size());
+    if (S.stance)
+    {
+        const StanceOptions& so = o.stance;
+        if (!std::isfinite(so.pitchLower) || !std::isfinite(so.pitchUpper) || !(so.pitchLower <= so.pitchUpper) ||
+            std::fabs(so.pitchLower) > 1.0 || std::fabs(so.pitchUpper) > 1.0)
+            throw InputError("srm build: stance pitch range must be finite, ordered and within +-1 rad");
+        if (!std::isfinite(so.heightLower) || !std::isfinite(so.heightUpper) || !(so.heightLower <= so.heightUpper) ||
+            std::fabs(so.heightLower) > 0.3 || std::fabs(so.heightUpper) > 0.3)
+            throw InputError("srm build: stance height range must be finite, ordered and within +-0.3 m");
+        if (!std::isfinite(so.comMargin))
+            throw InputError("srm build: stance CoM margin must be finite");
+        S.wbIk = ik::WholeBodyIk(model);
+        S.frame = stanceFrame(model);
+        {
+            const robots::Feet feet(model);
+            robots::Data d(model);
+            robots::forwardKinematics(model, d, model.homeConfiguration(), S.frame.pelvis);
+            feet.supportPolygon(d, robots::Contacts{}, S.polygon);
+        }
+        for (int side = 0; side < 2; ++side)
+            for (int k : S.wbIk.leg(side).qIndices())
+            {
+                if (std::find(groupQ_.begin(), groupQ_.end(), k) != groupQ_.end())
+                    throw InputError("srm build: group '" + so.armGroup + "' holds leg joint '" + model.qName(k) +
+                                     "', which the stance solves");
+                S.legQ.push_back(k);
+            }
+        groupQ_.insert(groupQ_.end(), S.legQ.begin(), S.legQ.end());
+    }
     S.eeLink = model.linkIndex(o.ee);
     if (S.eeLink < 0)
         throw InputError("srm build: ee link '" + o.ee + "' is not a link of robot '" + model.name + "'");
@@ -233,6 +303,15 @@ SrmBuilder::SrmBuilder(const robots::Model& model, BuildOptions options)
         S.upper.push_back(hi);
         joints.push_back({{"name", model.qName(qi)}, {"lower", lo}, {"upper", hi}});
     }
+    if (S.stance)
+    {
+        S.lower.push_back(o.stance.pitchLower);
+        S.upper.push_back(o.stance.pitchUpper);
+        S.lower.push_back(o.stance.heightLower);
+        S.upper.push_back(o.stance.heightUpper);
+        joints.push_back({{"name", "base_pitch"}, {"lower", o.stance.pitchLower}, {"upper", o.stance.pitchUpper}});
+        joints.push_back({{"name", "base_z"}, {"lower", o.stance.heightLower}, {"upper", o.stance.heightUpper}});
+    }
     nlohmann::json fixed = nlohmann::json::object();
     for (int k = 0; k < model.nq; ++k)
         if (std::find(groupQ_.begin(), groupQ_.end(), k) == groupQ_.end())
@@ -274,6 +353,23 @@ SrmBuilder::SrmBuilder(const robots::Model& model, BuildOptions options)
                {"rng", "splitmix64-stream(seed,i)-v1"},
                {"keep_rule", "lowest-sample-index"},
                {"precision", "float32"}};
+    if (S.stance)
+    {
+        S.build["frame"] = "world";
+        S.build["stance"] = {{"arm_group", o.stance.armGroup},
+                             {"pitch", {o.stance.pitchLower, o.stance.pitchUpper}},
+                             {"height", {o.stance.heightLower, o.stance.heightUpper}},
+                             {"com_margin", o.stance.comMargin},
+                             {"soles", {"left_sole", "right_sole"}},
+                             {"pivot", "hip midpoint"},
+                             {"legs", "ik::WholeBodyIk (closed form + Newton), soles at the standing stance"},
+                             {"balance", "static CoM in the support polygon of both soles"}};
+    }
+}
+
+bool SrmBuilder::stance() const
+{
+    return state_->stance;
 }
 
 SrmBuilder::~SrmBuilder() = default;
@@ -303,7 +399,10 @@ std::vector<unsigned char> SrmBuilder::buildBytes(BuildStats* statsOut)
     unsigned threads = o.threads != 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     const std::uint64_t total = S.end - S.begin;
     threads = static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(1, total / kChunk + 1)));
-    const std::uint32_t n = static_cast<std::uint32_t>(groupQ_.size());
+    // Stored columns: the group's joints (stance maps: the sampled arm joints, then the solved legs, then the
+    // sampled base pitch and height).
+    const std::uint32_t n = static_cast<std::uint32_t>(groupQ_.size()) + (S.stance ? 2u : 0u);
+    const std::uint32_t nSampled = S.stance ? S.armJoints : n;
     const double d = o.resolution, invD = 1.0 / d;
 
     struct Worker
@@ -332,6 +431,7 @@ std::vector<unsigned char> SrmBuilder::buildBytes(BuildStats* statsOut)
                 cd = std::make_unique<collision::CollisionData>(*S.cm);
             Eigen::VectorXd q = S.fixedQ;
             std::vector<float> jf(n);
+            const std::vector<robots::PointMass> noMasses;
             BuildStats& st = me.stats;
             while (!stop.load(std::memory_order_relaxed))
             {
@@ -343,14 +443,32 @@ std::vector<unsigned char> SrmBuilder::buildBytes(BuildStats* statsOut)
                 {
                     // Sample i: SplitMix64 words 1..n of streamSeed(seed, i), uniform in the limits, as float.
                     const std::uint64_t base = streamSeed(o.seed, i);
-                    for (std::uint32_t k = 0; k < n; ++k)
+                    for (std::uint32_t k = 0; k < nSampled; ++k)
                     {
                         const double u = unitDouble(mix64(base + (k + 1) * kGolden));
                         const double lo = S.lower[k], hi = S.upper[k];
                         jf[k] = toFloatWithin(lo + (hi - lo) * u, lo, hi);
                         q[groupQ_[k]] = static_cast<double>(jf[k]);
                     }
-                    const robots::Transform& tip = robots::forwardKinematics(model, data, S.chain, q);
+                    robots::Transform pelvis;  // stance maps: the sampled root pose (world)
+                    if (S.stance)
+                    {
+                        // Stance: words n_arm+1, n_arm+2 are the lean and the height (the last two columns).
+                        for (std::uint32_t k = n - 2; k < n; ++k)
+                        {
+                            const double u = unitDouble(mix64(base + (k - (n - 2) + nSampled + 1) * kGolden));
+                            const double lo = S.lower[k], hi = S.upper[k];
+                            jf[k] = toFloatWithin(lo + (hi - lo) * u, lo, hi);
+                        }
+                        pelvis = S.frame.pelvisAt(static_cast<double>(jf[n - 2]), static_cast<double>(jf[n - 1]));
+                    }
+                    const robots::Transform& tipRoot = robots::forwardKinematics(model, data, S.chain, q);
+                    robots::Transform tip = tipRoot;
+                    if (S.stance)
+                    {
+                        tip.translation = pelvis.act(tipRoot.translation);
+                        tip.rotation = pelvis.rotation * tipRoot.rotation;
+                    }
                     const Eigen::Vector3d p = tip.translation;
                     std::uint64_t key;
                     if (!detail::packCell(static_cast<std::int64_t>(std::floor(p.x() * invD)),
@@ -367,11 +485,41 @@ std::vector<unsigned char> SrmBuilder::buildBytes(BuildStats* statsOut)
                         ++st.skipped;  // K free samples of lower index already hold this cell
                         continue;
                     }
-                    const Eigen::Matrix3d R = tip.rotation;  // the full FK below rewrites `tip`
+                    const Eigen::Matrix3d R = tip.rotation;
                     ++st.checked;
+                    if (S.stance)
+                    {
+                        // Legs: both soles on their standing poses (the closed-form seed makes the solution
+                        // independent of the previous sample), stored as float and checked as stored.
+                        for (int k : S.legQ)
+                            q[k] = S.fixedQ[k];
+                        try
+                        {
+                            S.wbIk.solve(pelvis, S.frame.leftSole, S.frame.rightSole, q, data);
+                        }
+                        catch (const InfeasibleError&)
+                        {
+                            ++st.legFailures;
+                            continue;
+                        }
+                        for (std::uint32_t k = S.armJoints; k < n - 2; ++k)
+                        {
+                            const int qi = groupQ_[k];
+                            jf[k] = toFloatWithin(q[qi], model.lowerLimits[qi], model.upperLimits[qi]);
+                            q[qi] = static_cast<double>(jf[k]);
+                        }
+                        robots::forwardKinematics(model, data, q, pelvis);
+                        const Eigen::Vector3d com = robots::centerOfMass(model, data, noMasses);
+                        if (!(robots::signedDistance(S.polygon, com.head<2>()) >= o.stance.comMargin))
+                        {
+                            ++st.unbalanced;
+                            continue;
+                        }
+                    }
                     if (S.cm)
                     {
-                        robots::forwardKinematics(model, data, q);
+                        if (!S.stance)
+                            robots::forwardKinematics(model, data, q);
                         const collision::Verdict v = collision::check(*S.cm, *cd, data);
                         if (v != collision::Verdict::Free)
                         {
@@ -450,6 +598,8 @@ std::vector<unsigned char> SrmBuilder::buildBytes(BuildStats* statsOut)
         stats.groundCollision += w.stats.groundCollision;
         stats.worldCollision += w.stats.worldCollision;
         stats.outOfGrid += w.stats.outOfGrid;
+        stats.legFailures += w.stats.legFailures;
+        stats.unbalanced += w.stats.unbalanced;
     }
     detail::Extent ext{S.begin, S.end, o.shardIndex, o.shardCount};
     std::vector<unsigned char> bytes = detail::assemble(S.build, ext, o.perCell, n, records);

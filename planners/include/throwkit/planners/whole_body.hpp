@@ -6,7 +6,9 @@
 #include <throwkit/planners/stance.hpp>
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/balance.hpp>
+#include <throwkit/srm/builder.hpp>
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -38,6 +40,9 @@ struct WholeBodyOptions
     /// Release time relative to the step's landing [s]; NaN (default): the instant of the step whose pelvis velocity
     /// has the largest component along the requested release direction (the best moment of the step).
     double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();
+    /// whole_body_stance plans (planStanceThrow): largest torso-lean acceleration along the release line
+    /// [rad/s^2]. The torso is most of the Hubo's mass, so its angular acceleration moves the ZMP.
+    double stanceLeanAcceleration = 10.0;
     int replans = 2;             ///< further attempts with seeds seed+1, seed+2, ... when a plan fails
     bool requireChecks = true;   ///< false: return the plan even when a check fails (diagnostics, figures)
     int velocityIterations = 4;  ///< fixed-point iterations of the arm's share of the release velocity
@@ -62,11 +67,56 @@ struct WholeBodyPlan
 /// velocity the arm must add to the pelvis motion's contribution at the ball, iterated until the release velocity
 /// recomputed from the exported samples (with the base poses) matches the request. A failed attempt is replanned
 /// with the next seeds (options.replans); plan.seed says which seed succeeded.
-/// \throws InputError for a bad request (target mode is not supported for whole-body throws);
+/// Target mode (request.hasTarget): detail::planWithReplansAndTarget.
+/// \throws InputError for a bad request;
 ///         InfeasibleError naming the binding limit when the arm plan or a whole-body check fails.
 WholeBodyPlan planWholeBodyThrow(const robots::Model& model, const collision::CollisionModel& cm,
                                  const srm::SparseReachableMap& map, const ThrowRequest& request,
                                  const WholeBodyOptions& options);
+
+/// The columns of a whole_body_stance map (srm::kStanceGroup) resolved on the model.
+struct StanceMapLayout
+{
+    std::vector<int> arm;   ///< configuration indices of the sampled joints (the first columns)
+    std::vector<int> legs;  ///< configuration indices of the leg columns (left hip..ankle, then right)
+    int pitchColumn = -1, zColumn = -1;  ///< columns of base_pitch [rad] and base_z [m]
+    double pitchLower = 0.0, pitchUpper = 0.0;  ///< the lean range the map was sampled in [rad]
+    srm::StanceFrame frame;  ///< standing pelvis, soles, hip pivot
+};
+
+/// 	hrows InputError naming the map when it is not a stance map of this model (group, ee when given, robot hash,
+///         frame "world", column names and leg order).
+StanceMapLayout stanceMapLayout(const robots::Model& model, const srm::SparseReachableMap& map,
+                                const std::string& ee = "");
+
+/// Stored pose `pose` of a stance map: its arm and leg joints written into q (other entries kept) and the root's
+/// world pose.
+void stancePose(const srm::SparseReachableMap& map, const StanceMapLayout& layout, std::uint32_t pose,
+                Eigen::VectorXd& q, robots::Transform& base);
+
+/// A whole-body throw from a whole_body_stance map: the release pose drawn from the map (eq. 4, release-anchored:
+/// the pose's speed capacity with the lean must reach the speed), the release line within d of the map's world
+/// points (eq. 6), tracked by weighted damped least squares over the arm group's joints and the torso lean (pelvis
+/// pitch about the hip line = both hip pitch joints, within the map's lean range and the hip pitch speed limit),
+/// the pelvis height held at the drawn pose's, the legs solved at every sample (feet on their standing poses),
+/// the whole body checked for collision per sample; lines whose velocity, torque or balance exceed the limits are
+/// redrawn. Setup and return: OMPL for the arm with the lean and crouch blended in (minimum jerk). Every check
+/// from the exported samples (computeWholeBodyChecks). Target mode and replans as planWholeBodyThrow. Of the
+/// options only stanceLeanAcceleration, replans and requireChecks apply.
+WholeBodyPlan planStanceThrow(const robots::Model& model, const collision::CollisionModel& cm,
+                              const srm::SparseReachableMap& map, const ThrowRequest& request,
+                              const WholeBodyOptions& options);
+
+namespace detail
+{
+/// Replans with seeds seed+1, ... (options.replans) and target mode: the release solver gives the speed,
+/// elevation (request.minimumSpeedElevation: the least-speed one) and azimuth from the current release point to
+/// the target, the planner plans that release velocity, and the release point it found replaces the guess until
+/// it moves less than 1 cm (at most 4 plans). 	hrows InfeasibleError with the speed the target needs and why.
+WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRequest& request,
+                                       const WholeBodyOptions& options,
+                                       const std::function<WholeBodyPlan(const ThrowRequest&)>& once);
+}  // namespace detail
 
 /// Every check of plan.json on a floating-base trajectory: self-collision and ground (FK with the base poses),
 /// position limits, velocity ratios over all joints (legs included), torque ratios over all joints with an effort

@@ -43,6 +43,39 @@ constexpr double kDefaultResolution = 0.02;
 constexpr std::uint32_t kDefaultPerCell = 8;
 constexpr std::uint64_t kDefaultSamples = 1000000;
 
+/// Reserved group name of the stance-constrained whole-body map (not an SRDF group; srm/README.md "Whole-body
+/// stance maps"): the joints of StanceOptions::armGroup (default right_arm_waist), a torso lean (pelvis pitch
+/// about the line through the hip points) and a pelvis height offset are sampled; both legs are solved
+/// (ik::WholeBodyIk) so the soles stay on their poses of the standing stance (SRDF home, soles' midpoint at the
+/// world origin, docs/interfaces.md); samples whose legs cannot reach, that collide (full body, ground following
+/// the soles) or whose static CoM projection leaves the support polygon of both feet are dropped. Positions and
+/// orientations are stored in the world (standing) frame, MapInfo::frame = "world". Stored columns, in order:
+/// the arm group's joints, the twelve leg joints as solved (left leg hip to ankle, then right), then the two
+/// base coordinates "base_pitch" [rad] and "base_z" [m] (stancePelvis()).
+constexpr const char* kStanceGroup = "whole_body_stance";
+
+/// What a whole_body_stance map samples (all of it is in the header and the cache key).
+struct StanceOptions
+{
+    std::string armGroup = "right_arm_waist";  ///< SRDF group whose joints are sampled with the lean
+    double pitchLower = -0.10, pitchUpper = 0.30;  ///< torso lean range [rad], forward > 0
+    double heightLower = -0.08, heightUpper = 0.0;  ///< pelvis height offset range [m] (crouch < 0)
+    double comMargin = 0.0;  ///< static CoM projection at least this far inside the support polygon [m]
+};
+
+/// The frame of a stance map: the standing pelvis (level, soles' midpoint at the origin), the hip midpoint the
+/// lean pivots about (root frame) and the sole poses the legs hold.
+struct StanceFrame
+{
+    robots::Transform pelvis, leftSole, rightSole;
+    Eigen::Vector3d hip = Eigen::Vector3d::Zero();
+    /// The world pose of the root for a lean `pitch` [rad] about the hip line and a height offset `z` [m]:
+    /// R = Ry(pitch), t = pelvis.act(hip) - R hip + z e_z (the hip midpoint stays put for z = 0).
+    robots::Transform pelvisAt(double pitch, double z) const;
+};
+/// 	hrows InputError when the model has no left_sole/right_sole legs (ik::WholeBodyIk).
+StanceFrame stanceFrame(const robots::Model& model);
+
 /// Everything that defines a map (all of it is in the cache key), plus how to compute it (threads, progress).
 struct BuildOptions
 {
@@ -59,6 +92,7 @@ struct BuildOptions
     collision::CheckerOptions collision;       ///< checker options (padding, scale, ground, world boxes)
     std::uint32_t shardIndex = 0, shardCount = 1;  ///< build slice i of N of the sample range
     bool checkEverySample = false;             ///< no skip of samples in full cells (exact rejection counts)
+    StanceOptions stance;                      ///< used when group == kStanceGroup
 
     // Not part of the map:
     unsigned threads = 0;                      ///< worker threads (0 = all cores)
@@ -75,6 +109,8 @@ struct BuildStats
     std::uint64_t free = 0;              ///< checked samples free of collision
     std::uint64_t selfCollision = 0, groundCollision = 0, worldCollision = 0;
     std::uint64_t outOfGrid = 0;         ///< ee beyond the +-2^20-cell grid (only with absurd d)
+    std::uint64_t legFailures = 0;       ///< stance maps: legs could not hold the soles (reach or joint limits)
+    std::uint64_t unbalanced = 0;        ///< stance maps: static CoM outside the support polygon (- margin)
     std::uint64_t kept = 0, cells = 0;
     double seconds = 0.0;                ///< wall time of the sampling and the write [s]
     unsigned threads = 0;
@@ -107,8 +143,10 @@ public:
     std::string keyJson() const;
     /// Hex XXH64 of keyJson().
     std::string cacheKey() const;
-    /// The group's joint indices into q, in stored order.
+    /// The group's joint indices into q, in stored order (stance maps: the arm group's, then the legs'; the two
+    /// base columns follow them in the file).
     const std::vector<int>& groupJoints() const { return groupQ_; }
+    bool stance() const;
 
 private:
     struct State;
