@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace throwkit::planners
@@ -215,10 +216,13 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
                              const srm::SparseReachableMap& map, const ThrowRequest& req, const WholeBodyOptions& o)
 {
     const auto tStart = Clock::now();
-    if (req.hasTarget)
-        throw InputError("--target: planStanceThrow's single attempt takes a release velocity");
-    if (!(req.speed > 0) || !std::isfinite(req.speed))
-        throw InputError("--speed: give a positive release speed in m/s");
+    if (!req.hasTarget && (!(req.speed > 0) || !std::isfinite(req.speed)))
+        throw InputError("--speed: give a positive release speed in m/s (or --target x,y,z)");
+    if (req.hasTarget && !req.target.allFinite())
+        throw InputError("--target: not finite");
+    if (req.hasTarget && req.target.x() < 0.0)
+        throw InfeasibleError("the target (" + fmt(req.target.x()) + ", " + fmt(req.target.y()) + ", " +
+                              fmt(req.target.z()) + ") is behind the robot (x < 0); turn the robot to face it");
     if (!std::isfinite(req.elevation) || !std::isfinite(req.azimuth) || std::fabs(req.elevation) >= M_PI / 2)
         throw InputError("--elevation-deg / --azimuth-deg: finite, elevation strictly between -90 and 90 degrees");
     if (!(req.rateHz > 0) || std::fabs(1.0 / req.rateHz - req.profile.controlPeriod) > 1e-12)
@@ -245,39 +249,55 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         jointLo[k] = model.lowerLimits[qi];
         jointHi[k] = model.upperLimits[qi];
     }
-    // The lean's rate at release: at most the hip pitch limit and stanceLeanAcceleration V / a_ball (see below).
-    const double omegaMax =
-        std::min(vmaxPitch, o.stanceLeanAcceleration * req.speed / std::max(1e-9, req.profile.maxAcceleration));
-    vmax[m - 1] = std::max(omegaMax, 1e-9);
     Eigen::VectorXd qdot(m);
     jointLo[m - 1] = L.pitchLower;
     jointHi[m - 1] = L.pitchUpper;
 
     const double d = std::isnan(req.mapDistance) ? map.resolution() : req.mapDistance;
     const double dt = req.profile.controlPeriod;
-    const Eigen::Vector3d u = releaseDirection(req.elevation, req.azimuth);
-    const double speed = req.speed;
-    const ReleaseProfile profile(speed, req.profile);
-    const double tr = profile.releaseTime();
-    const int ir = static_cast<int>(std::ceil(tr / dt - 1e-9));
-    const int nAfter = static_cast<int>(std::ceil((profile.duration() - tr) / dt - 1e-9));
-    const int nLine = ir + nAfter + 1;
-    std::vector<Eigen::Vector3d> line(static_cast<size_t>(nLine));
-    std::vector<double> tLine(static_cast<size_t>(nLine)), tq(static_cast<size_t>(nLine));
-    for (int i = 0; i < nLine; ++i)
-    {
-        tLine[static_cast<size_t>(i)] = tr + (i - ir) * dt;
-        tq[static_cast<size_t>(i)] = i * dt;
-    }
-    const double holdA = profile.holdStart() - 1e-9, holdB = profile.holdEnd() + 1e-9;
+    // Speed mode: one release velocity and one line profile for every draw. Target mode (as the arm planner):
+    // the drawn pose is the release point, so the release solver gives each draw its own exact velocity.
+    Eigen::Vector3d u = releaseDirection(req.elevation, req.azimuth);
+    double speed = req.speed;
+    std::unique_ptr<ReleaseProfile> profile;
+    double tr = 0, holdA = 0, holdB = 0;
+    int ir = 0, nLine = 0;
+    std::vector<Eigen::Vector3d> line;
+    std::vector<double> tLine, tq;
+    double neededSpeed = std::numeric_limits<double>::quiet_NaN();
+    int failBallistic = 0;
+    auto setSpeed = [&](double v) {
+        if (profile && v == speed)
+            return;
+        speed = v;
+        profile = std::make_unique<ReleaseProfile>(speed, req.profile);
+        tr = profile->releaseTime();
+        ir = static_cast<int>(std::ceil(tr / dt - 1e-9));
+        nLine = ir + static_cast<int>(std::ceil((profile->duration() - tr) / dt - 1e-9)) + 1;
+        line.resize(static_cast<size_t>(nLine));
+        tLine.resize(static_cast<size_t>(nLine));
+        tq.resize(static_cast<size_t>(nLine));
+        for (int i = 0; i < nLine; ++i)
+        {
+            tLine[static_cast<size_t>(i)] = tr + (i - ir) * dt;
+            tq[static_cast<size_t>(i)] = i * dt;
+        }
+        holdA = profile->holdStart() - 1e-9;
+        holdB = profile->holdEnd() + 1e-9;
+        // The lean's rate at release: at most the hip pitch limit and stanceLeanAcceleration V / a_ball.
+        vmax[m - 1] = std::max(1e-9, std::min(vmaxPitch, o.stanceLeanAcceleration * speed /
+                                                             std::max(1e-9, req.profile.maxAcceleration)));
+    };
+    if (!req.hasTarget)
+        setSpeed(req.speed);
 
     robots::Data kin(model), chainData(model);
     collision::CollisionData cd(cm);
     srm::CounterRng rng(req.seed, 0x7402);
-    std::vector<Eigen::VectorXd> qs(static_cast<size_t>(nLine), home);
-    std::vector<double> pitches(static_cast<size_t>(nLine));
-    std::vector<robots::Transform> lineBases(static_cast<size_t>(nLine));
-    const std::vector<robots::Contacts> lineContacts(static_cast<size_t>(nLine));
+    std::vector<Eigen::VectorXd> qs;
+    std::vector<double> pitches;
+    std::vector<robots::Transform> lineBases;
+    std::vector<robots::Contacts> lineContacts;
     int failLine = 0, failTrack = 0, failCollision = 0, failLegs = 0, failLimits = 0, failCapacity = 0;
     double bestRatio = std::numeric_limits<double>::infinity(), bestCapacity = 0;
     std::string bestReason;
@@ -297,6 +317,31 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         stancePose(map, L, idx, q, base);
         double pitch = static_cast<double>(map.jointValues(idx)[L.pitchColumn]);
         const double z = static_cast<double>(map.jointValues(idx)[L.zColumn]);
+        if (req.hasTarget)
+        {
+            const Eigen::Vector3d delta = req.target - pr;
+            double v = std::numeric_limits<double>::quiet_NaN(), e = req.elevation;
+            if (delta.head<2>().norm() >= 0.05)
+            {
+                if (req.minimumSpeedElevation)
+                    e = minimumSpeedElevation(pr, req.target, req.ball, &v);
+                else
+                    v = releaseSpeedFor(pr, req.target, e, req.ball);
+            }
+            v -= req.wristBoost;
+            if (!std::isfinite(v) || !(v > 0))
+            {
+                ++failBallistic;
+                continue;
+            }
+            neededSpeed = v;
+            u = releaseDirection(e, std::atan2(delta.y(), delta.x()));
+            setSpeed(v);
+        }
+        qs.assign(static_cast<size_t>(nLine), home);
+        pitches.assign(static_cast<size_t>(nLine), 0.0);
+        lineBases.resize(static_cast<size_t>(nLine));
+        lineContacts.assign(static_cast<size_t>(nLine), robots::Contacts{});
         // Speed capacity of the drawn pose with the lean: can it move the ball at the release speed at all?
         tracker.jacobian(chainData, q, pitch, z);
         double capRaw = ik::speedCapacity(tracker.J(), vmax, u, qdot);
@@ -308,7 +353,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         }
         // Eq. 6: the line within d of the map (ends first).
         for (int i = 0; i < nLine; ++i)
-            line[static_cast<size_t>(i)] = pr + profile.at(tLine[static_cast<size_t>(i)]).position * u;
+            line[static_cast<size_t>(i)] = pr + profile->at(tLine[static_cast<size_t>(i)]).position * u;
         bool inMap = map.withinDistance(line.back(), d) && map.withinDistance(line.front(), d);
         for (int i = 0; inMap && i < nLine; ++i)
             inMap = map.withinDistance(line[static_cast<size_t>(i)], d);
@@ -345,10 +390,10 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         // stanceLeanAcceleration (the torso is most of the mass: its angular acceleration moves the ZMP) and the
         // lean within the map's range. The arm tracks the line around it, each step within its speed limits.
         double omega = qdot[m - 1] * speed / std::max(capRaw, 1e-9);
-        omega = std::clamp(omega, -omegaMax, omegaMax);
+        omega = std::clamp(omega, -vmax[m - 1], vmax[m - 1]);
         for (int i = 0; i < nLine; ++i)
         {
-            const double pi = pitch + omega / speed * profile.at(tLine[static_cast<size_t>(i)]).position;
+            const double pi = pitch + omega / speed * profile->at(tLine[static_cast<size_t>(i)]).position;
             if (pi < jointLo[m - 1] || pi > jointHi[m - 1])
                 omega = 0;  // the lean would leave the map's range: the arm alone
         }
@@ -371,7 +416,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
                 }
             }
             lo[m - 1] = hi[m - 1] = pitch =
-                pitchRelease + omega / speed * profile.at(tLine[static_cast<size_t>(i)]).position;
+                pitchRelease + omega / speed * profile->at(tLine[static_cast<size_t>(i)]).position;
             const double err = tracker.solve(chainData, q, pitch, z, line[static_cast<size_t>(i)], lo, hi);
             const double ti = tLine[static_cast<size_t>(i)];
             const bool inHold = ti >= holdA && ti <= holdB;
@@ -463,6 +508,10 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         if (std::isfinite(bestRatio))
             why << "; best found: peak " << bestReason << " at " << fmt(bestRatio) << " x its limit, so about "
                 << fmt(speed / bestRatio) << " m/s would fit along that line";
+        if (failBallistic)
+            why << ", " << failBallistic << " release points had no ballistic solution to the target";
+        if (req.hasTarget && std::isfinite(neededSpeed))
+            why << "; the target needs about " << fmt(neededSpeed) << " m/s from the hand";
         why << "; the fastest release pose drawn reaches " << fmt(bestCapacity) << " m/s along the release";
         throw InfeasibleError(why.str());
     }
@@ -539,8 +588,8 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         const double t = i * dt, s = blend(t / T2);
         addSample(backTiming.at(t * backTiming.duration() / T2), (1 - s) * pitches.back(), (1 - s) * z0);
     }
-    p.holdStart = p.throwStart + static_cast<int>(std::ceil((profile.holdStart() - tLine.front()) / dt - 1e-9));
-    p.holdEnd = p.throwStart + static_cast<int>(std::floor((profile.holdEnd() - tLine.front()) / dt + 1e-9));
+    p.holdStart = p.throwStart + static_cast<int>(std::ceil((profile->holdStart() - tLine.front()) / dt - 1e-9));
+    p.holdEnd = p.throwStart + static_cast<int>(std::floor((profile->holdEnd() - tLine.front()) / dt + 1e-9));
     p.base = p.bases.front();
     wp.contacts.assign(p.q.size(), robots::Contacts{});
     p.contacts = wp.contacts;
@@ -564,7 +613,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
     p.checks = computeWholeBodyChecks(model, cm, p.times, p.q, p.bases, wp.contacts, ee,
                                       req.carryBall ? req.ball.mass : 0.0, release, &wp.maxLegTorqueRatio,
                                       &wp.maxLegTorqueJoint);
-    evaluateRelease(model, p, ee, release, req.ball, req.wristBoost, nullptr);
+    evaluateRelease(model, p, ee, release, req.ball, req.wristBoost, req.hasTarget ? &req.target : nullptr);
     // The lean's share of the release velocity: the ball velocity minus what the arm joints alone give.
     {
         const Eigen::Vector3d Vw = p.release.velocity;
@@ -576,7 +625,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
     p.timingMs["whole_body_checks"] = msSince(tChecks);
     p.timingMs["total"] = msSince(tStart);
     if (o.requireChecks && !p.checks.allPassed())
-        throw InfeasibleError("whole-body stance throw at " + fmt(req.speed) + " m/s: " + describeFailedCheck(p.checks));
+        throw InfeasibleError("whole-body stance throw at " + fmt(speed) + " m/s: " + describeFailedCheck(p.checks));
     return wp;
 }
 
@@ -585,9 +634,25 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
 WholeBodyPlan planStanceThrow(const robots::Model& model, const collision::CollisionModel& cm,
                               const srm::SparseReachableMap& map, const ThrowRequest& req, const WholeBodyOptions& o)
 {
-    return detail::planWithReplansAndTarget(model, req, o, [&](const ThrowRequest& r) {
-        return planStanceOnce(model, cm, map, r, o);
-    });
+    // Target mode is exact per draw here (the release point is the drawn map point): replans only.
+    ThrowRequest r = req;
+    std::string firstFailure;
+    for (int k = 0; k <= std::max(0, o.replans); ++k)
+    {
+        r.seed = req.seed + static_cast<std::uint64_t>(k);
+        try
+        {
+            WholeBodyPlan p = planStanceOnce(model, cm, map, r, o);
+            p.plan.seed = r.seed;
+            return p;
+        }
+        catch (const InfeasibleError& e)
+        {
+            if (firstFailure.empty())
+                firstFailure = e.what();
+        }
+    }
+    throw InfeasibleError(firstFailure);
 }
 
 }  // namespace throwkit::planners

@@ -505,11 +505,22 @@ WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRe
         robots::forwardKinematics(model, d, model.homeConfiguration(), standingBase(model));
         pr = d.linkPose[static_cast<size_t>(ee)].translation;
     }
+    // The planner picks its release point among the map's, so the point moves with the requested velocity:
+    // iterate, keep the plan whose own release state lands nearest the target, accept it once the miss is within
+    // max(3 cm, 1% of the horizontal distance). When three plans with one seed do not settle (the point hops between
+    // map poses), the next seeds (+100, +200) restart from the best point so far: at most 9 plans.
     WholeBodyPlan best;
+    double bestMiss = std::numeric_limits<double>::infinity(), bestTol = 0, bestSpeed = 0;
     ThrowRequest r = req;
     r.hasTarget = false;
-    for (int it = 0; it < 4; ++it)
+    std::string lastFailure;
+    for (int it = 0; it < 9; ++it)
     {
+        if (it > 0 && it % 3 == 0)
+        {
+            r.seed = req.seed + static_cast<std::uint64_t>(100 * (it / 3));
+            pr = best.plan.release.position;
+        }
         const Eigen::Vector3d delta = req.target - pr;
         if (delta.head<2>().norm() < 0.05)
             throw InfeasibleError("the target " + point(req.target) + " is within 5 cm of the release point " +
@@ -526,23 +537,40 @@ WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRe
         r.speed = std::max(1e-3, speed - req.wristBoost);
         r.elevation = e;
         r.azimuth = std::atan2(delta.y(), delta.x());
+        WholeBodyPlan wp;
         try
         {
-            best = withReplans(r);
+            wp = withReplans(r);
         }
         catch (const InfeasibleError& ex)
         {
-            throw InfeasibleError("the target " + point(req.target) + " needs " + fmt(r.speed) + " m/s at " +
-                                  fmt(e * 180 / M_PI, 1) + " deg elevation from " + point(pr) + ": " + ex.what());
+            lastFailure = "the target " + point(req.target) + " needs " + fmt(r.speed) + " m/s at " +
+                          fmt(e * 180 / M_PI, 1) + " deg elevation from " + point(pr) + ": " + ex.what();
+            if (std::isfinite(bestMiss))
+                continue;  // keep the best plan found so far
+            throw InfeasibleError(lastFailure);
         }
-        const Eigen::Vector3d next = best.plan.release.position;
-        const double moved = (next - pr).norm();
-        pr = next;
-        if (moved < 0.01)
+        evaluateRelease(model, wp.plan, ee, wp.plan.release.sample, req.ball, req.wristBoost, &req.target);
+        const double miss = wp.plan.flight.reached
+                                ? (wp.plan.flight.landing.head<2>() - req.target.head<2>()).norm()
+                                : std::numeric_limits<double>::infinity();
+        const double tol = std::max(0.03, 0.01 * delta.head<2>().norm());
+        pr = wp.plan.release.position;
+        if (miss < bestMiss)
+        {
+            bestMiss = miss;
+            bestTol = tol;
+            bestSpeed = r.speed;
+            best = std::move(wp);
+        }
+        if (bestMiss <= bestTol)
             break;
     }
-    ThrowPlan& p = best.plan;
-    evaluateRelease(model, p, ee, p.release.sample, req.ball, req.wristBoost, &req.target);
+    if (!(bestMiss <= bestTol))
+        throw InfeasibleError("the target " + point(req.target) + ": the release point moves with the speed and no "
+                              "plan landed within " + fmt(bestTol * 100, 0) + " cm; best found misses by " +
+                              fmt(bestMiss * 100, 0) + " cm at " + fmt(bestSpeed) + " m/s" +
+                              (lastFailure.empty() ? "" : " (then: " + lastFailure + ")"));
     return best;
 }
 }  // namespace detail

@@ -101,7 +101,8 @@ void stancePose(const srm::SparseReachableMap& map, const StanceMapLayout& layou
 /// the pelvis height held at the drawn pose's, the legs solved at every sample (feet on their standing poses),
 /// the whole body checked for collision per sample; lines whose velocity, torque or balance exceed the limits are
 /// redrawn. Setup and return: OMPL for the arm with the lean and crouch blended in (minimum jerk). Every check
-/// from the exported samples (computeWholeBodyChecks). Target mode and replans as planWholeBodyThrow. Of the
+/// from the exported samples (computeWholeBodyChecks). Target mode as the arm planner: each drawn release point
+/// gets its own exact velocity from the release solver. Replans as planWholeBodyThrow. Of the
 /// options only stanceLeanAcceleration, replans and requireChecks apply.
 WholeBodyPlan planStanceThrow(const robots::Model& model, const collision::CollisionModel& cm,
                               const srm::SparseReachableMap& map, const ThrowRequest& request,
