@@ -118,11 +118,27 @@ TEST(WholeBodyThrow, SteppingThrowKeepsTheStanceFootAndLandsTheStep)
     EXPECT_GT(wp.baseContribution.x(), 0.05);
 }
 
-TEST(WholeBodyThrow, TargetModeIsRefused)
+TEST(WholeBodyThrow, TargetModeLandsOnTheTarget)
 {
+    // The release solver and the planner iterate on the release point; the plan kept lands within
+    // max(3 cm, 1% of the distance) of the target from its own exported release state.
     const World& w = world();
     planners::ThrowRequest r = request(3.0);
     r.hasTarget = true;
+    r.target = Eigen::Vector3d(1.8, 0.0, 0.0);
+    const planners::WholeBodyPlan wp = planners::planWholeBodyThrow(w.model, w.cm, w.map, r, {});
+    const planners::ThrowPlan& p = wp.plan;
+    EXPECT_TRUE(p.checks.allPassed());
+    ASSERT_TRUE(p.flight.reached);
+    EXPECT_LT((p.flight.landing.head<2>() - r.target.head<2>()).norm(), 0.03);
+    // The flight is recomputed here from the release recomputed from the samples.
+    const Eigen::Vector3d v = velocityFromSamples(w.model, p, w.model.linkIndex("ball"), static_cast<size_t>(p.release.sample));
+    const planners::Flight f = planners::fly(p.release.position, v, r.target.z(), r.ball);
+    EXPECT_LT((f.landing.head<2>() - r.target.head<2>()).norm(), 0.03);
+    // A target behind the robot is refused as infeasible; a non-finite one is bad input.
+    r.target = Eigen::Vector3d(-2, 0, 0);
+    EXPECT_THROW(planners::planWholeBodyThrow(w.model, w.cm, w.map, r, {}), InfeasibleError);
+    r.target = Eigen::Vector3d(NAN, 0, 0);
     EXPECT_THROW(planners::planWholeBodyThrow(w.model, w.cm, w.map, r, {}), InputError);
 }
 
