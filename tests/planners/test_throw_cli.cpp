@@ -122,6 +122,26 @@ TEST(ThrowCli, WholeBodyPlanCarriesTheBasePose)
     EXPECT_NEAR(zMax - zMin, 0.08, 0.01);
 }
 
+TEST(ThrowCli, StanceGroupBuildsItsMapAndPlansFromIt)
+{
+    // `srm build --group whole_body_stance` through the cache, then `throw plan --group whole_body_stance` from it
+    // (the same 200k-sample map test_stance_map uses; whichever runs first builds it).
+    const auto b = runCli("srm build --group whole_body_stance --ee ball --samples 200000 --cache-dir " + kCache +
+                          " --json");
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    const auto built = nlohmann::json::parse(b.out);
+    EXPECT_NE(built["file"].get<std::string>().find("whole_body_stance"), std::string::npos);
+    const auto r = runCli("throw plan --group whole_body_stance --speed 2.8 --elevation-deg 45 --samples 200000 "
+                          "--cache-dir " + kCache + " --json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(plan["request"]["srm_cache_hit"].get<bool>());
+    EXPECT_EQ(plan["request"]["group"], "whole_body_stance");
+    EXPECT_TRUE(plan["whole_body"]["stance_map"].get<bool>());
+    EXPECT_TRUE(plan["checks"]["all_passed"].get<bool>());
+    EXPECT_NEAR(plan["release"]["speed"].get<double>(), 2.8, 0.056);
+}
+
 TEST(ThrowCli, MaxSpeedReportsEachModeWithItsBindingLimit)
 {
     const auto r = runCli("throw max-speed --elevation-deg 45 --mode waist_arm --resolution 0.5 --max-draws 300 "
