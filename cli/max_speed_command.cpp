@@ -31,7 +31,7 @@ struct MaxSpeedArgs
     std::string mode = "all", cacheDir, ee = "ball";
     std::uint64_t seed = 1, samples = 1000000;
     int maxDraws = 1000;
-    bool json = false, noStep = false;
+    bool json = false, noStep = false, noStanceMap = false;
 };
 
 /// The map of a group from the cache (built there when missing).
@@ -72,6 +72,8 @@ void registerMaxSpeedCommand(CLI::App* thr)
     ms->add_option("--cache-dir", args->cacheDir, "SRM cache folder (default $XDG_CACHE_HOME/throwkit/srm)");
     ms->add_option("--samples", args->samples, "samples of maps built into the cache (default 1000000)");
     ms->add_flag("--no-step", args->noStep, "whole_body mode without the forward step (leg drive only)");
+    ms->add_flag("--no-stance-map", args->noStanceMap,
+                 "whole_body mode without the stance_map variant (throw plan --group whole_body_stance)");
     ms->add_flag("--json", args->json, "print the result as JSON on stdout");
     ms->callback([args]() {
         const MaxSpeedArgs& a = *args;
@@ -134,6 +136,7 @@ void registerMaxSpeedCommand(CLI::App* thr)
             {
                 std::string name;
                 planners::WholeBodyOptions options;
+                bool stanceMap = false;  ///< planStanceThrow on the whole_body_stance map
             };
             std::vector<Variant> variants{{"", {}}};
             if (mode == planners::ThrowMode::WholeBody)
@@ -145,6 +148,12 @@ void registerMaxSpeedCommand(CLI::App* thr)
                     step.step = true;
                     step.rise = 0.04;
                     variants.push_back({"step", step});
+                }
+                if (!a.noStanceMap)
+                {
+                    variants.push_back({"stance_map", {}, true});
+                    if (!maps.count(srm::kStanceGroup))
+                        maps.emplace(srm::kStanceGroup, mapFor(model, a, srm::kStanceGroup));
                 }
             }
             nlohmann::json entry;
@@ -158,7 +167,9 @@ void registerMaxSpeedCommand(CLI::App* thr)
                               << speed << " m/s ... " << std::flush;
                     try
                     {
-                        if (mode == planners::ThrowMode::WholeBody)
+                        if (var.stanceMap)
+                            planners::planStanceThrow(model, cm, maps.at(srm::kStanceGroup), r, var.options);
+                        else if (mode == planners::ThrowMode::WholeBody)
                             planners::planWholeBodyThrow(model, cm, map, r, var.options);
                         else
                         {
@@ -184,7 +195,7 @@ void registerMaxSpeedCommand(CLI::App* thr)
                     {"binding_limit", res.failedSpeed > 0 ? res.bindingLimit
                                                           : "none below the --ceiling of " + std::to_string(a.ceiling)},
                     {"failed_speed", res.failedSpeed},
-                    {"group", group},
+                    {"group", var.stanceMap ? std::string(srm::kStanceGroup) : group},
                     {"tried", tried}};
                 if (!var.name.empty())
                 {
