@@ -36,6 +36,7 @@ struct ThrowArgs
     std::string target, group = "right_arm_waist", ee = "ball", srmFile, cacheDir, out, ikMethod = "jt";
     std::string anchor = "release";
     std::uint64_t seed = 1, samples = 1000000;
+    bool noReleaseSearch = false;
     bool step = false, wholeBody = false, keepFailed = false, json = false, minSpeedElevation = false, elevationGiven = false;
     planners::WholeBodyOptions wb;
     double maxAccel = 60.0, maxJerk = 1500.0, rate = 200.0;
@@ -130,6 +131,9 @@ void registerThrowCommands(CLI::App& app)
     plan->add_option("--rise", args->wb.rise, "whole-body: leg drive, pelvis rise over the lean [m] (default 0.08)");
     plan->add_option("--com-hold", args->wb.comHold,
                      "whole-body: fraction of the CoM shift the pelvis translation cancels, 0..1 (default 0.6)");
+    plan->add_flag("--no-release-search", args->noReleaseSearch,
+                   "with --step: release at the step's largest pelvis velocity along the throw instead of searching "
+                   "the instant with the largest balance margin");
     plan->add_option("--step-length", args->wb.stepOptions.length, "with --step: step length [m] (default 0.10, seed 002)");
     plan->add_option("--wrist-boost", args->wristBoost, "spring-loaded wrist: speed added along the release [m/s]");
     plan->add_option("--srm", args->srmFile, "sparse reachable map file (default: the cache, built when missing)");
@@ -249,6 +253,7 @@ void registerThrowCommands(CLI::App& app)
         {
             planners::WholeBodyOptions wo = a.wb;
             wo.step = a.step;
+            wo.stepReleaseSearch = !a.noReleaseSearch;
             wo.requireChecks = !a.keepFailed;
             wbPlan = stanceGroup ? planners::planStanceThrow(model, cm, map, req, wo)
                                  : planners::planWholeBodyThrow(model, cm, map, req, wo);
@@ -274,6 +279,14 @@ void registerThrowCommands(CLI::App& app)
                                  {"max_leg_torque_ratio", wbPlan.maxLegTorqueRatio},
                                  {"max_leg_torque_joint", wbPlan.maxLegTorqueJoint},
                                  {"contacts", contacts}};
+            if (a.step)
+            {
+                nlohmann::json search = nlohmann::json::array();
+                for (const auto& [offset, score] : wbPlan.releaseSearch)
+                    search.push_back({{"offset_from_landing", offset}, {"score", score}});
+                out["whole_body"]["release_offset_from_landing"] = wbPlan.stepReleaseOffset;
+                out["whole_body"]["release_search"] = search;
+            }
             out["request"]["whole_body"] = true;
         }
         if (!a.out.empty())

@@ -285,47 +285,47 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
     // What the arm must add, world frame. First guess: V minus the pelvis translation's velocity at the release
     // (exact for a translation: the rise peaks at 1.875 rise / leanDuration, the quintic's peak rate; the step's
     // pelvis velocity from the stance samples); the rotation's share is found by the iterations.
-    Eigen::Vector3d pelvisVelocity(0, 0, 1.875 * o.rise / o.leanDuration);
-    if (o.step)
+    auto pelvisVelocityAt = [&](double stanceTime) {
+        Eigen::Vector3d v(0, 0, 1.875 * o.rise / o.leanDuration);
+        if (o.step)
+        {
+            const size_t k = static_cast<size_t>(std::clamp(std::lround(stanceTime * o.stepOptions.rateHz), 1L,
+                                                            static_cast<long>(stance.samples.size()) - 2));
+            v += (stance.samples[k + 1].pelvis.translation - stance.samples[k - 1].pelvis.translation) *
+                 (0.5 * o.stepOptions.rateHz);
+        }
+        return v;
+    };
+    Eigen::Vector3d armWorld = V - pelvisVelocityAt(stanceRelease);
+    // Candidate release instants within the step (searched when the offset is not given): the instant of the
+    // largest pelvis velocity along the release and offsets from the landing over the late swing and the
+    // double support after it.
+    const bool searchRelease = o.step && o.stepReleaseSearch && !std::isfinite(o.stepReleaseOffset);
+    std::vector<double> candidates;
+    std::vector<std::pair<double, double>> releaseSearch;
+    if (searchRelease)
     {
-        const size_t k = static_cast<size_t>(std::clamp(std::lround(stanceRelease * o.stepOptions.rateHz), 1L,
-                                                        static_cast<long>(stance.samples.size()) - 2));
-        pelvisVelocity += (stance.samples[k + 1].pelvis.translation - stance.samples[k - 1].pelvis.translation) *
-                          (0.5 * o.stepOptions.rateHz);
+        candidates.push_back(stanceRelease);
+        for (double off : {-0.15, -0.1, -0.05, 0.0, 0.05, 0.1})
+        {
+            const double c = std::clamp(stance.singleSupportEnd + off, 0.0, stance.samples.back().t);
+            if (std::fabs(c - stanceRelease) > 0.02)
+                candidates.push_back(c);
+        }
     }
-    Eigen::Vector3d armWorld = V - pelvisVelocity;
     const double leanAtRelease = 0.5 * (o.leanForward - o.leanBack);
     const Eigen::Matrix3d Rr = Eigen::AngleAxisd(leanAtRelease, Eigen::Vector3d::UnitY()).toRotationMatrix();
     robots::Data d(model);
-    for (int it = 0; it < std::max(1, o.velocityIterations); ++it)
-    {
-        // ---- the arm's share, planned on the fixed stance in the pelvis frame ------------------------------
-        const Eigen::Vector3d armRoot = Rr.transpose() * armWorld;
-        ThrowRequest ra = req;
-        ra.balanceCheck = false;  // balance is checked on the whole-body motion below
-        ra.speed = armRoot.norm();
-        ra.elevation = std::atan2(armRoot.z(), armRoot.head<2>().norm());
-        ra.azimuth = std::atan2(armRoot.y(), armRoot.x());
-        ThrowPlan arm;
-        try
-        {
-            arm = planThrow(model, cm, map, ra);
-        }
-        catch (const InfeasibleError& e)
-        {
-            throw InfeasibleError("whole-body throw: the arm's share (" + fmt(ra.speed) + " m/s of " + fmt(req.speed) +
-                                  " m/s) failed: " + e.what());
-        }
-        // ---- compose with the pelvis motion ----------------------------------------------------------------
+    // ---- compose an arm plan with the pelvis motion (release at stance time `stanceRelease` of the step) ---
+    auto compose = [&](const ThrowPlan& arm, double at, WholeBodyPlan& wp, int& release) {
         const int r0 = arm.release.sample;
         const double tr0 = arm.times[static_cast<size_t>(r0)];
-        const double before = std::max(0.5 * o.leanDuration + o.windUpDuration, o.step ? stanceRelease : 0.0);
+        const double before = std::max(0.5 * o.leanDuration + o.windUpDuration, o.step ? at : 0.0);
         const double after = std::max(0.5 * o.leanDuration + o.returnDuration,
-                                      o.step ? stance.samples.back().t - stanceRelease : 0.0);
+                                      o.step ? stance.samples.back().t - at : 0.0);
         const int pre = std::max(0, static_cast<int>(std::ceil((before - tr0) / dt - 1e-9)));
         const int post =
             std::max(0, static_cast<int>(std::ceil((after - (arm.times.back() - tr0)) / dt - 1e-9)));
-        WholeBodyPlan wp;
         ThrowPlan& p = wp.plan;
         p = arm;
         p.q.clear();
@@ -343,7 +343,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
         p.throwEnd += pre;
         p.holdStart += pre;
         p.holdEnd += pre;
-        const int release = r0 + pre;
+        release = r0 + pre;
         const double tr = p.times[static_cast<size_t>(release)];
         Lean lean;
         lean.b = tr - 0.5 * o.leanDuration;
@@ -364,7 +364,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
             robots::Contacts contacts;
             if (o.step)
             {
-                const double s = t - tr + stanceRelease;
+                const double s = t - tr + at;
                 const size_t k = static_cast<size_t>(
                     std::clamp(std::lround(s * o.stepOptions.rateHz), 0L, static_cast<long>(stance.samples.size()) - 1));
                 const StanceSample& ss = stance.samples[k];
@@ -413,13 +413,80 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
         }
         p.base = p.bases.front();
         p.contacts = wp.contacts;
+    };
+    for (int it = 0; it < std::max(1, o.velocityIterations) + (searchRelease ? 1 : 0); ++it)
+    {
+        // ---- the arm's share, planned on the fixed stance in the pelvis frame ------------------------------
+        const Eigen::Vector3d armRoot = Rr.transpose() * armWorld;
+        ThrowRequest ra = req;
+        ra.balanceCheck = false;  // balance is checked on the whole-body motion below
+        ra.speed = armRoot.norm();
+        ra.elevation = std::atan2(armRoot.z(), armRoot.head<2>().norm());
+        ra.azimuth = std::atan2(armRoot.y(), armRoot.x());
+        ThrowPlan arm;
+        try
+        {
+            arm = planThrow(model, cm, map, ra);
+        }
+        catch (const InfeasibleError& e)
+        {
+            throw InfeasibleError("whole-body throw: the arm's share (" + fmt(ra.speed) + " m/s of " + fmt(req.speed) +
+                                  " m/s) failed: " + e.what());
+        }
+        // ---- compose with the pelvis motion ----------------------------------------------------------------
+        if (it == 0 && searchRelease)
+        {
+            // The best moment of the step: compose this first arm plan with the step at each candidate instant
+            // and keep the one whose whole-body checks leave the largest balance margin (min of the ZMP and CoM
+            // margins) among those within the velocity and torque limits and free of collision (the arm plan is
+            // then replanned for that instant by the iterations below).
+            double bestScore = -std::numeric_limits<double>::infinity();
+            double chosen = stanceRelease;
+            for (double c : candidates)
+            {
+                WholeBodyPlan trial;
+                int rel = 0;
+                try
+                {
+                    compose(arm, c, trial, rel);
+                }
+                catch (const InfeasibleError&)
+                {
+                    continue;
+                }
+                const PlanChecks ck = computeWholeBodyChecks(model, cm, trial.plan.times, trial.plan.q,
+                                                             trial.plan.bases, trial.contacts, ee,
+                                                             req.carryBall ? req.ball.mass : 0.0, rel);
+                const bool within = ck.selfCollisionFree && ck.withinPositionLimits && ck.maxVelocityRatio <= 1.0 &&
+                                    ck.maxTorqueRatio <= 1.0;
+                const double score = (within ? 0.0 : -1e3) + std::min(ck.zmpMinMargin, ck.comMinMargin);
+                releaseSearch.push_back({c - (o.step ? stance.singleSupportEnd : 0.0), score});
+                if (score > bestScore)
+                {
+                    bestScore = score;
+                    chosen = c;
+                }
+            }
+            if (chosen != stanceRelease)
+            {
+                stanceRelease = chosen;
+                armWorld = V - pelvisVelocityAt(stanceRelease);
+                continue;  // replan the arm's share for the chosen instant
+            }
+        }
+        WholeBodyPlan wp;
+        int release = 0;
+        compose(arm, stanceRelease, wp, release);
+        ThrowPlan& p = wp.plan;
         // ---- release from the exported samples, with the base poses -----------------------------------------
         const Eigen::Vector3d Vw = ballVelocity(model, p.times, p.q, p.bases, ee, release);
         const Eigen::Vector3d armMeasured = Rr * arm.release.velocity;  // arm.release: standing frame, fixed base
         const Eigen::Vector3d baseContribution = Vw - armMeasured;
         wp.armRequest = armRoot;
         wp.baseContribution = baseContribution;
-        wp.velocityIterations = it + 1;
+        wp.velocityIterations = it + 1 - (searchRelease ? 1 : 0);
+        wp.releaseSearch = releaseSearch;
+        wp.stepReleaseOffset = o.step ? stanceRelease - stance.singleSupportEnd : 0.0;
         const double speedErr = std::fabs(Vw.norm() - V.norm()) / V.norm();
         const double angleErr = std::acos(std::clamp(Vw.normalized().dot(V.normalized()), -1.0, 1.0));
         const double score = speedErr / o.speedTolerance + angleErr / o.directionTolerance;

@@ -118,6 +118,34 @@ TEST(WholeBodyThrow, SteppingThrowKeepsTheStanceFootAndLandsTheStep)
     EXPECT_GT(wp.baseContribution.x(), 0.05);
 }
 
+TEST(WholeBodyThrow, StepReleaseInstantIsSearched)
+{
+    // The release instant within the step is the candidate with the largest balance margin; the plan's release
+    // sits at that offset from the landing. Without the search: the step's largest pelvis velocity along the throw.
+    const World& w = world();
+    planners::WholeBodyOptions o;
+    o.step = true;
+    const planners::WholeBodyPlan wp = planners::planWholeBodyThrow(w.model, w.cm, w.map, request(3.0), o);
+    ASSERT_GE(wp.releaseSearch.size(), 5u);
+    double bestScore = -1e9, bestOffset = 0;
+    for (const auto& [offset, score] : wp.releaseSearch)
+        if (score > bestScore)
+        {
+            bestScore = score;
+            bestOffset = offset;
+        }
+    EXPECT_NEAR(wp.stepReleaseOffset, bestOffset, 1e-9);
+    EXPECT_GT(bestScore, 0.0);  // some instant keeps the ZMP and CoM inside with the first arm plan
+    EXPECT_TRUE(wp.plan.checks.allPassed());
+    o.stepReleaseSearch = false;
+    const planners::WholeBodyPlan fixed = planners::planWholeBodyThrow(w.model, w.cm, w.map, request(3.0), o);
+    EXPECT_TRUE(fixed.releaseSearch.empty());
+    // A given offset is used as given.
+    o.stepReleaseOffset = -0.05;
+    const planners::WholeBodyPlan given = planners::planWholeBodyThrow(w.model, w.cm, w.map, request(3.0), o);
+    EXPECT_NEAR(given.stepReleaseOffset, -0.05, 1e-9);
+}
+
 TEST(WholeBodyThrow, TargetModeLandsOnTheTarget)
 {
     // The release solver and the planner iterate on the release point; the plan kept lands within

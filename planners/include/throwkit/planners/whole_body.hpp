@@ -40,6 +40,12 @@ struct WholeBodyOptions
     /// Release time relative to the step's landing [s]; NaN (default): the instant of the step whose pelvis velocity
     /// has the largest component along the requested release direction (the best moment of the step).
     double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();
+    /// With the offset NaN: search the release instant within the step instead. The first arm plan is composed with
+    /// the step released at each candidate instant (the largest pelvis velocity along the release, and the landing
+    /// -0.15 .. +0.10 s in 0.05 s steps); the instant whose whole-body checks leave the largest balance margin (min
+    /// of ZMP and CoM margins; instants exceeding a velocity, torque or collision check rank below) is kept and the
+    /// arm's share replanned for it. false: the largest pelvis velocity along the release, no search.
+    bool stepReleaseSearch = true;
     /// whole_body_stance plans (planStanceThrow): largest torso-lean acceleration along the release line
     /// [rad/s^2]. The torso is most of the Hubo's mass, so its angular acceleration moves the ZMP.
     double stanceLeanAcceleration = 10.0;
@@ -60,6 +66,10 @@ struct WholeBodyPlan
     Eigen::Vector3d baseContribution = Eigen::Vector3d::Zero(); ///< world release velocity minus the arm's share
     int velocityIterations = 0;
     double maxLegTorqueRatio = 0.0;  ///< peak |tau| / effort over the leg joints
+    double stepReleaseOffset = 0.0;  ///< step throws: release time minus the step's landing [s]
+    /// Step release search: (offset from the landing [s], score = min balance margin [m], -1e3 when a velocity,
+    /// torque or collision check failed) per candidate instant.
+    std::vector<std::pair<double, double>> releaseSearch;
     std::string maxLegTorqueJoint;
 };
 
