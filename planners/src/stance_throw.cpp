@@ -635,24 +635,7 @@ WholeBodyPlan planStanceThrow(const robots::Model& model, const collision::Colli
                               const srm::SparseReachableMap& map, const ThrowRequest& req, const WholeBodyOptions& o)
 {
     // Target mode is exact per draw here (the release point is the drawn map point): replans only.
-    ThrowRequest r = req;
-    std::string firstFailure;
-    for (int k = 0; k <= std::max(0, o.replans); ++k)
-    {
-        r.seed = req.seed + static_cast<std::uint64_t>(k);
-        try
-        {
-            WholeBodyPlan p = planStanceOnce(model, cm, map, r, o);
-            p.plan.seed = r.seed;
-            return p;
-        }
-        catch (const InfeasibleError& e)
-        {
-            if (firstFailure.empty())
-                firstFailure = e.what();
-        }
-    }
-    throw InfeasibleError(firstFailure);
+    return detail::planWithReplans(req, o, [&](const ThrowRequest& r) { return planStanceOnce(model, cm, map, r, o); });
 }
 
 }  // namespace throwkit::planners

@@ -525,31 +525,35 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
 
 namespace detail
 {
-WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRequest& req, const WholeBodyOptions& o,
-                                       const std::function<WholeBodyPlan(const ThrowRequest&)>& once)
+WholeBodyPlan planWithReplans(const ThrowRequest& req, const WholeBodyOptions& o,
+                              const std::function<WholeBodyPlan(const ThrowRequest&)>& once)
 {
     // Replan with the next seeds when a plan fails (another line, another release posture); the first failure's
     // reason is the one reported.
-    auto withReplans = [&](const ThrowRequest& rq) {
-        std::string firstFailure;
-        for (int k = 0; k <= std::max(0, o.replans); ++k)
+    std::string firstFailure;
+    for (int k = 0; k <= std::max(0, o.replans); ++k)
+    {
+        ThrowRequest r = req;
+        r.seed = req.seed + static_cast<std::uint64_t>(k);
+        try
         {
-            ThrowRequest r = rq;
-            r.seed = rq.seed + static_cast<std::uint64_t>(k);
-            try
-            {
-                WholeBodyPlan p = once(r);
-                p.plan.seed = r.seed;
-                return p;
-            }
-            catch (const InfeasibleError& e)
-            {
-                if (firstFailure.empty())
-                    firstFailure = e.what();
-            }
+            WholeBodyPlan p = once(r);
+            p.plan.seed = r.seed;
+            return p;
         }
-        throw InfeasibleError(firstFailure);
-    };
+        catch (const InfeasibleError& e)
+        {
+            if (firstFailure.empty())
+                firstFailure = e.what();
+        }
+    }
+    throw InfeasibleError(firstFailure);
+}
+
+WholeBodyPlan planWithReplansAndTarget(const robots::Model& model, const ThrowRequest& req, const WholeBodyOptions& o,
+                                       const std::function<WholeBodyPlan(const ThrowRequest&)>& once)
+{
+    auto withReplans = [&](const ThrowRequest& rq) { return planWithReplans(rq, o, once); };
     if (!req.hasTarget)
         return withReplans(req);
 

@@ -120,6 +120,10 @@ WholeBodyPlan planStanceThrow(const robots::Model& model, const collision::Colli
 
 namespace detail
 {
+/// once(request) with seeds seed, seed+1, ... (options.replans more) until one succeeds; plan.seed says which.
+/// \throws InfeasibleError with the first attempt's reason when all fail.
+WholeBodyPlan planWithReplans(const ThrowRequest& request, const WholeBodyOptions& options,
+                              const std::function<WholeBodyPlan(const ThrowRequest&)>& once);
 /// Replans with seeds seed+1, ... (options.replans) and target mode: the release solver gives the speed,
 /// elevation (request.minimumSpeedElevation: the least-speed one) and azimuth from the current release point to
 /// the target, the planner plans that release velocity, and the release point it found replaces the guess until
