@@ -508,6 +508,48 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             why << "; the fastest map pose moves the ball at " << fmt(top, 2) << " m/s in that direction with"
                 << " every joint at its speed limit (" << fmt(req.velocityMargin * top, 2) << " m/s at the "
                 << fmt(req.velocityMargin, 2) << " margin)";
+            // The fast postures are stretched ones at the edge of the workspace, where the whole line does not
+            // fit. What bounds this request is the fastest posture among the draws whose line does fit (eq. 6):
+            // replay the same draws (same stream), keep those, and raise the best few as the planner would.
+            srm::CounterRng replay(req.seed, 0x7401);
+            const ReleaseProfile fullProfile(req.speed, req.profile);
+            std::vector<std::pair<double, std::uint32_t>> fitting;
+            for (int k = 0; k < req.maxDraws; ++k)
+            {
+                const std::uint32_t idx = map.randomPose(replay);
+                const Eigen::Vector3d P = map.position(idx);
+                bool inMap = true;
+                for (double t = 0; inMap && t <= fullProfile.duration() + 1e-12; t += dt)
+                    inMap = map.withinDistance(P + fullProfile.at(t).position * u, d);
+                if (!inMap)
+                    continue;
+                const float* stored = map.jointValues(idx);
+                for (size_t c = 0; c < groupQ.size(); ++c)
+                    q[groupQ[c]] = static_cast<double>(stored[c]);
+                robots::forwardKinematics(model, kinChain, q);
+                robots::computeJacobian(model, kinChain, ee, subset, Jfull);
+                fitting.emplace_back(ik::speedCapacity(Jfull.topRows<3>(), vmaxGroup, u), idx);
+            }
+            std::sort(fitting.begin(), fitting.end(), std::greater<>());
+            fitting.erase(std::unique(fitting.begin(), fitting.end()), fitting.end());
+            if (fitting.empty())
+                why << "; no drawn release pose has its whole line within the map";
+            else
+            {
+                double raised = 0;
+                for (size_t k = 0; k < std::min<size_t>(8, fitting.size()); ++k)
+                {
+                    const float* stored = map.jointValues(fitting[k].second);
+                    for (size_t c = 0; c < groupQ.size(); ++c)
+                        q[groupQ[c]] = static_cast<double>(stored[c]);
+                    ik::CapacityAscentOptions ao = req.anchorAscent;
+                    raised = std::max(raised, ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, ao));
+                }
+                why << "; of the " << fitting.size() << " drawn release poses whose line stays in the map, the"
+                    << " fastest moves the ball at " << fmt(req.velocityMargin * fitting.front().first, 2)
+                    << " m/s at that margin, " << fmt(req.velocityMargin * raised, 2)
+                    << " m/s after the posture ascent";
+            }
         }
         else if (bestCapacity > 0)
             why << "; the fastest release pose drawn reaches " << fmt(bestCapacity, 2) << " m/s along its direction";

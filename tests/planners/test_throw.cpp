@@ -186,6 +186,38 @@ TEST(ThrowPlan, InfeasibleAndBadRequests)
         const double top = std::stod(what.substr(at + std::string("the fastest map pose moves the ball at ").size()));
         EXPECT_GT(top, 3.0);
         EXPECT_LT(top, 12.0);
+        // A 12 m/s line is longer than the map's bounding box is wide, so no drawn release can fit it.
+        const planners::ReleaseProfile profile(12.0, fast.profile);
+        ASSERT_GT(profile.length(), w.map.bounds().diagonal().norm());
+        EXPECT_NE(what.find("no drawn release pose has its whole line within the map"), std::string::npos) << what;
+    }
+    // At 4 m/s lines fit the map but none can be tracked within the speed limits: the reason names the fastest
+    // posture among the fitting lines, which lies below the request and at most the map-wide figure.
+    planners::ThrowRequest four = request(4.0, 1);
+    four.maxDraws = 300;
+    try
+    {
+        planners::planThrow(w.model, w.cm, w.map, four);
+        FAIL() << "4 m/s at 45 deg should not fit the arm and waist within their speed limits";
+    }
+    catch (const InfeasibleError& e)
+    {
+        const std::string what = e.what();
+        const std::string key = "drawn release poses whose line stays in the map, the fastest moves the ball at ";
+        const auto at = what.find(key);
+        ASSERT_NE(at, std::string::npos) << what;
+        {
+            const double stored = std::stod(what.substr(at + key.size()));
+            const auto at2 = what.find(" m/s at that margin, ", at);
+            ASSERT_NE(at2, std::string::npos) << what;
+            const double raised = std::stod(what.substr(at2 + std::string(" m/s at that margin, ").size()));
+            const auto atTop = what.find("m/s at the 0.95 margin)");
+            ASSERT_NE(atTop, std::string::npos) << what;
+            const double top = std::stod(what.substr(what.rfind('(', atTop) + 1));
+            EXPECT_GT(stored, 0.0);
+            EXPECT_GE(raised, stored - 1e-9) << what;
+            EXPECT_LE(stored, top + 1e-9) << what;
+        }
     }
     planners::ThrowRequest behind = request(3.0, 1);
     behind.hasTarget = true;
