@@ -166,6 +166,13 @@ TEST(ThrowPlan, PaperOrderStartAnchorAlsoPlans)
     EXPECT_GE(ok, 2);
 }
 
+// The number printed right after `key` in an error message (NaN when the key is missing).
+static double numberAfter(const std::string& what, const std::string& key, size_t from = 0)
+{
+    const auto at = what.find(key, from);
+    return at == std::string::npos ? std::nan("") : std::stod(what.substr(at + key.size()));
+}
+
 TEST(ThrowPlan, InfeasibleAndBadRequests)
 {
     const World& w = world();
@@ -181,18 +188,17 @@ TEST(ThrowPlan, InfeasibleAndBadRequests)
         const std::string what = e.what();
         EXPECT_NE(what.find("no throw found"), std::string::npos) << what;
         // The best found: the map's fastest pose along the direction, below the request.
-        const auto at = what.find("the fastest map pose moves the ball at ");
-        ASSERT_NE(at, std::string::npos) << what;
-        const double top = std::stod(what.substr(at + std::string("the fastest map pose moves the ball at ").size()));
-        EXPECT_GT(top, 3.0);
-        EXPECT_LT(top, 12.0);
+        const double top = numberAfter(what, "the fastest map pose moves the ball at ");
+        EXPECT_GT(top, 3.0) << what;
+        EXPECT_LT(top, 12.0) << what;
         // A 12 m/s line is longer than the map's bounding box is wide, so no drawn release can fit it.
         const planners::ReleaseProfile profile(12.0, fast.profile);
         ASSERT_GT(profile.length(), w.map.bounds().diagonal().norm());
         EXPECT_NE(what.find("no drawn release pose has its whole line within the map"), std::string::npos) << what;
     }
-    // At 4 m/s lines fit the map but none can be tracked within the speed limits: the reason names the fastest
-    // posture among the fitting lines, which lies below the request and at most the map-wide figure.
+    // At 4 m/s some lines fit the map and their release postures are fast enough, but the speed cannot be kept
+    // along the line: the reason names the fastest posture among the fitting lines, which the ascent only raises
+    // and which cannot beat the map-wide figure.
     planners::ThrowRequest four = request(4.0, 1);
     four.maxDraws = 300;
     try
@@ -204,20 +210,13 @@ TEST(ThrowPlan, InfeasibleAndBadRequests)
     {
         const std::string what = e.what();
         const std::string key = "drawn release poses whose line stays in the map, the fastest moves the ball at ";
-        const auto at = what.find(key);
-        ASSERT_NE(at, std::string::npos) << what;
-        {
-            const double stored = std::stod(what.substr(at + key.size()));
-            const auto at2 = what.find(" m/s at that margin, ", at);
-            ASSERT_NE(at2, std::string::npos) << what;
-            const double raised = std::stod(what.substr(at2 + std::string(" m/s at that margin, ").size()));
-            const auto atTop = what.find("m/s at the 0.95 margin)");
-            ASSERT_NE(atTop, std::string::npos) << what;
-            const double top = std::stod(what.substr(what.rfind('(', atTop) + 1));
-            EXPECT_GT(stored, 0.0);
-            EXPECT_GE(raised, stored - 1e-9) << what;
-            EXPECT_LE(stored, top + 1e-9) << what;
-        }
+        const double stored = numberAfter(what, key);
+        const double raised = numberAfter(what, " m/s at that margin, ", what.find(key));
+        const double top = numberAfter(what, "with every joint at its speed limit (");
+        ASSERT_TRUE(std::isfinite(stored) && std::isfinite(raised) && std::isfinite(top)) << what;
+        EXPECT_GT(stored, 0.0) << what;
+        EXPECT_GE(raised, stored - 1e-9) << what;
+        EXPECT_LE(stored, top + 1e-9) << what;
     }
     planners::ThrowRequest behind = request(3.0, 1);
     behind.hasTarget = true;
