@@ -1,6 +1,7 @@
 // End-to-end throw planning with a cached map: 3.0 m/s at 45 degrees, one seed per repetition (seeds 1..50), so
 // the median aggregate is the median over seeds. ThrowPlan/throwkit draws the release pose (the default anchor);
-// ThrowPlan/paper_order draws L_d(0) as Lofaro et al. 2012 did. Infeasible seeds count too (counter `failed`).
+// ThrowPlan/paper_order draws L_d(0) as Lofaro et al. 2012 did; ThrowPlan/forward_difference_ascent is the default
+// with the posture ascent's gradient by forward differences. Infeasible seeds count too (counter `failed`).
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/loader.hpp>
@@ -30,13 +31,15 @@ struct Fixture
     }
 };
 
-void planSeeds(benchmark::State& state, planners::LineAnchor anchor, std::uint64_t& seed)
+void planSeeds(benchmark::State& state, planners::LineAnchor anchor, std::uint64_t& seed,
+               bool closedFormGradient = true)
 {
     static const Fixture f;
     planners::ThrowRequest r;
     r.speed = 3.0;
     r.elevation = 45 * M_PI / 180;
     r.anchor = anchor;
+    r.anchorAscent.closedFormGradient = closedFormGradient;
     double failed = 0, srmIk = 0, posture = 0, ompl = 0, checks = 0, n = 0;
     for (auto _ : state)
     {
@@ -73,6 +76,14 @@ void ThrowPlan_paperOrder(benchmark::State& state)
     static std::uint64_t seed = 1;
     planSeeds(state, planners::LineAnchor::Start, seed);
 }
+
+// The default planner with the posture ascent's gradient taken by forward differences (n + 1 LPs per step)
+// instead of the closed form: the same seeds, for the ratio.
+void ThrowPlan_forwardDifferenceAscent(benchmark::State& state)
+{
+    static std::uint64_t seed = 1;
+    planSeeds(state, planners::LineAnchor::Release, seed, false);
+}
 }  // namespace
 
 BENCHMARK(ThrowPlan_throwkit)
@@ -82,6 +93,11 @@ BENCHMARK(ThrowPlan_throwkit)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(ThrowPlan_paperOrder)
     ->Name("ThrowPlan/paper_order")
+    ->Iterations(1)
+    ->Repetitions(50)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(ThrowPlan_forwardDifferenceAscent)
+    ->Name("ThrowPlan/forward_difference_ascent")
     ->Iterations(1)
     ->Repetitions(50)
     ->Unit(benchmark::kMillisecond);

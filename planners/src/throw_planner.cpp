@@ -238,19 +238,20 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     for (size_t k = 0; k < groupQ.size(); ++k)
         vmaxGroup[static_cast<Eigen::Index>(k)] = model.velocityLimits[groupQ[k]];
     const robots::JointSubset subset(model, groupQ);
+    ik::CapacityAscent ascent(model, subset, ee);
     Eigen::MatrixXd Jfull(6, static_cast<Eigen::Index>(groupQ.size()));
     double bestCapacity = 0;  // fastest map pose drawn, along its own release direction [m/s]
     Eigen::VectorXd q = home, anchorQ = home;
     double ascentMs = 0;
     std::vector<Eigen::VectorXd> qs;
-    std::vector<double> tLine;
+    std::vector<double> tLine, tq;
+    std::unique_ptr<ReleaseProfile> profile;  // kept across draws: in speed mode every draw has the same one
     for (plan.draws = 1; plan.draws <= req.maxDraws && !accepted; ++plan.draws)
     {
         const std::uint32_t idx = map.randomPose(rng);
         const Eigen::Vector3d P = map.position(idx);  // root frame
         double speed = 0;
         Eigen::Vector3d u;
-        std::unique_ptr<ReleaseProfile> profile;
         Eigen::Vector3d pr;  // release point, root frame
         if (req.anchor == LineAnchor::Release)
         {
@@ -276,7 +277,8 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
                 bestCapacity = std::max(bestCapacity, cap);
                 continue;
             }
-            profile = std::make_unique<ReleaseProfile>(speed, req.profile);
+            if (!profile || profile->speed() != speed)
+                profile = std::make_unique<ReleaseProfile>(speed, req.profile);
         }
         else
         {
@@ -346,8 +348,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             // redundant arm's postures per cell; the fastest is rarely among them). After the cheap eq. 6 test,
             // which depends on the release point only.
             const auto tAscent = Clock::now();
-            ik::CapacityAscentOptions ao = req.anchorAscent;
-            const double cap = req.velocityMargin * ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, ao);
+            const double cap = req.velocityMargin * ascent.ascend(kinChain, u, q, req.anchorAscent);
             ascentMs += msSince(tAscent);
             bestCapacity = std::max(bestCapacity, cap);
             if (cap < req.capacityFactor * speed)
@@ -371,7 +372,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             for (size_t k = 0; k < groupQ.size(); ++k)
                 q[groupQ[k]] = static_cast<double>(stored[k]);
         }
-        qs.assign(line.size(), Eigen::VectorXd());
+        qs.resize(line.size(), home);  // sized once: tracking writes every entry it reads
         double maxErr = 0, maxHoldErr = 0;
         bool tracked = true, free = true;
         const double holdA = profile->holdStart() - 1e-9, holdB = profile->holdEnd() + 1e-9;
@@ -429,7 +430,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             continue;
         }
         // Velocity, torque and balance along the tracked line (the exported checks recompute them all).
-        std::vector<double> tq(qs.size());
+        tq.resize(qs.size());
         for (size_t i = 0; i < qs.size(); ++i)
             tq[i] = static_cast<double>(i) * dt;
         const PlanChecks lc = computeChecks(model, cm, tq, qs, plan.base, ee, req.carryBall ? req.ball.mass : 0.0, ir);
@@ -542,8 +543,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
                     const float* stored = map.jointValues(fitting[k].second);
                     for (size_t c = 0; c < groupQ.size(); ++c)
                         q[groupQ[c]] = static_cast<double>(stored[c]);
-                    ik::CapacityAscentOptions ao = req.anchorAscent;
-                    raised = std::max(raised, ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, ao));
+                    raised = std::max(raised, ascent.ascend(kinChain, u, q, req.anchorAscent));
                 }
                 why << "; of the " << fitting.size() << " drawn release poses whose line stays in the map, the"
                     << " fastest moves the ball at " << fmt(req.velocityMargin * fitting.front().first, 2)

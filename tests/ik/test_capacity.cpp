@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <random>
 
 using throwkit::ik::speedCapacity;
@@ -130,4 +131,73 @@ TEST(AscendSpeedCapacity, RaisesTheCapacityWhileTheBallStaysPut)
         raised += after > before * 1.05;
     }
     EXPECT_GE(raised, 10);  // the arm is redundant: most random postures have a faster neighbour
+}
+
+TEST(SpeedCapacityGradient, MatchesCentralDifferencesOnTheHuboArm)
+{
+    // The closed-form gradient (envelope theorem + serial-chain Jacobian derivatives) against central
+    // differences of speedCapacity() itself, on random postures of the waist and right arm.
+    using namespace throwkit;
+    const robots::Model model = robots::loadModel(robots::defaultRobotPath());
+    const robots::Group* g = model.group("right_arm_waist");
+    ASSERT_NE(g, nullptr);
+    const robots::JointSubset subset(model, g->qIndices);
+    const int ball = model.linkIndex("ball");
+    const int n = subset.size();
+    std::vector<int> rootFirst(static_cast<size_t>(n));
+    for (int c = 0; c < n; ++c)
+        rootFirst[static_cast<size_t>(c)] = c;
+    std::sort(rootFirst.begin(), rootFirst.end(), [&](int a, int b) {
+        return model.qJoint[static_cast<size_t>(g->qIndices[static_cast<size_t>(a)])] <
+               model.qJoint[static_cast<size_t>(g->qIndices[static_cast<size_t>(b)])];
+    });
+    Eigen::VectorXd vmax(n), qdot(n), grad(n);
+    for (int c = 0; c < n; ++c)
+        vmax[c] = model.velocityLimits[g->qIndices[static_cast<size_t>(c)]];
+    robots::Data data(model);
+    Eigen::MatrixXd J(6, n);
+    auto capacity = [&](const Eigen::VectorXd& q, const Eigen::Vector3d& u) {
+        robots::forwardKinematics(model, data, q);
+        robots::computeJacobian(model, data, ball, subset, J);
+        return speedCapacity(J.topRows<3>(), vmax, u);
+    };
+    std::mt19937_64 rng(5);
+    int compared = 0;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        Eigen::VectorXd q = model.homeConfiguration();
+        for (int k : g->qIndices)
+            q[k] = std::uniform_real_distribution<double>(model.lowerLimits[k] + 0.01, model.upperLimits[k] - 0.01)(rng);
+        const Eigen::Vector3d u = Eigen::Vector3d::Random().normalized();
+        robots::forwardKinematics(model, data, q);
+        robots::computeJacobian(model, data, ball, subset, J);
+        const Eigen::Matrix<double, 6, Eigen::Dynamic> J6 = J;
+        const double c = throwkit::ik::speedCapacityGradient(J6, vmax, u, rootFirst, qdot, grad);
+        ASSERT_NEAR(c, speedCapacity(J6.topRows<3>(), vmax, u), 1e-12);
+        if (!(c > 1e-3))
+            continue;
+        const double h = 1e-6;
+        Eigen::VectorXd fd(n);
+        bool smooth = true;
+        for (int col = 0; col < n; ++col)
+        {
+            const int k = g->qIndices[static_cast<size_t>(col)];
+            Eigen::VectorXd qp = q, qm = q;
+            qp[k] += h;
+            qm[k] -= h;
+            const double cp = capacity(qp, u), cm = capacity(qm, u);
+            // A kink of the piecewise-smooth optimum between q - h and q + h: one-sided slopes differ.
+            const double c0 = capacity(q, u);
+            if (std::fabs((cp - c0) - (c0 - cm)) > 1e-6 * std::max(1.0, std::fabs(cp - cm)))
+                smooth = false;
+            fd[col] = (cp - cm) / (2 * h);
+        }
+        if (!smooth)
+            continue;
+        ++compared;
+        EXPECT_LT((grad - fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << "trial " << trial << "\n"
+                                                                     << grad.transpose() << "\n"
+                                                                     << fd.transpose();
+    }
+    EXPECT_GE(compared, 150);
 }
