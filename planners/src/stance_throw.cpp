@@ -308,6 +308,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
     Eigen::VectorXd q = home;
     robots::Transform base;
     const robots::JointSubset armSubset(model, L.arm);
+    ik::CapacityAscent ascent(model, armSubset, ee);  // sized once: no allocation per draw
     double ascentMs = 0;
     for (draws = 1; draws <= req.maxDraws && !accepted; ++draws)
     {
@@ -367,7 +368,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
         {
             const Eigen::Vector3d uRoot = base.rotation.transpose() * u;
             const auto tAscent = Clock::now();
-            ik::ascendSpeedCapacity(model, chainData, armSubset, ee, uRoot, q, req.anchorAscent);
+            ascent.ascend(chainData, uRoot, q, req.anchorAscent);
             ascentMs += msSince(tAscent);
             tracker.jacobian(chainData, q, pitch, z);
             capRaw = ik::speedCapacity(tracker.J(), vmax, u, qdot);
