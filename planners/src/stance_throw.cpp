@@ -339,10 +339,13 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
             u = releaseDirection(e, std::atan2(delta.y(), delta.x()));
             setSpeed(v);
         }
-        qs.assign(static_cast<size_t>(nLine), home);
-        pitches.assign(static_cast<size_t>(nLine), 0.0);
-        lineBases.resize(static_cast<size_t>(nLine));
-        lineContacts.assign(static_cast<size_t>(nLine), robots::Contacts{});
+        if (qs.size() != static_cast<size_t>(nLine))  // buffers kept across draws (resized when the speed changes)
+        {
+            qs.assign(static_cast<size_t>(nLine), home);
+            pitches.assign(static_cast<size_t>(nLine), 0.0);
+            lineBases.resize(static_cast<size_t>(nLine));
+            lineContacts.assign(static_cast<size_t>(nLine), robots::Contacts{});
+        }
         // Speed capacity of the drawn pose with the lean: can it move the ball at the release speed at all?
         tracker.jacobian(chainData, q, pitch, z);
         double capRaw = ik::speedCapacity(tracker.J(), vmax, u, qdot);
