@@ -2,6 +2,8 @@
 // FCL reference.
 #include "internal.hpp"
 
+#include <fcl/narrowphase/detail/convexity_based_algorithm/gjk_libccd.h>
+
 #include <throwkit/robots/errors.hpp>
 
 #include <algorithm>
@@ -705,6 +707,64 @@ inline bool fclCollide(DImpl& d, const fcl::CollisionGeometryd* a, const fcl::Tr
     return fcl::collide(a, ta, b, tb, d.request, d.result) > 0;
 }
 
+/// A box or cylinder as libccd's object, on the caller's stack (FCL's own conversion and support functions).
+struct CcdShape
+{
+    fcl::detail::ccd_box_t box;
+    fcl::detail::ccd_cyl_t cyl;
+    void* object = nullptr;
+    ccd_support_fn support = nullptr;
+    CcdShape(const Shape& s, const fcl::Transform3d& tf)
+    {
+        if (s.kind == Shape::Kind::Box)
+        {
+            fcl::detail::boxToGJK(static_cast<const fcl::Boxd&>(*s.geom), tf, &box);
+            object = &box;
+            support = &fcl::detail::supportBox;
+        }
+        else
+        {
+            fcl::detail::cylToGJK(static_cast<const fcl::Cylinderd&>(*s.geom), tf, &cyl);
+            object = &cyl;
+            support = &fcl::detail::supportCyl;
+        }
+    }
+};
+
+/// Exact narrow phase of two shapes (poses ensured), deciding what fcl::collide() decides without its heap use:
+/// - box-box: the separating-axis test over the 15 axes (Gottschalk, Lin and Manocha, SIGGRAPH 1996), which
+///   decides what FCL's boxBox2 (after ODE's dBoxBox) decides; boxBox2 fills a contact list on the heap even when
+///   no contact is requested;
+/// - cylinder-cylinder and box-cylinder: the libccd MPR test FCL's GJKSolver_libccd runs for them
+///   (ShapeIntersectLibccdImpl, FCL 0.7), with the same support functions, iteration cap (500) and tolerance
+///   (the request's gjk_tolerance), on stack objects instead of the two FCL allocates per call;
+/// - every other pair (spheres, meshes): fcl::collide().
+/// The agreement tests hold this path equal to plain FCL on random poses.
+inline bool shapesCollide(const Impl& m, DImpl& d, int sa, int sb)
+{
+    const Shape& A = m.shapes[static_cast<size_t>(sa)];
+    const Shape& B = m.shapes[static_cast<size_t>(sb)];
+    const fcl::Transform3d& ta = d.shapeTf[static_cast<size_t>(sa)];
+    const fcl::Transform3d& tb = d.shapeTf[static_cast<size_t>(sb)];
+    using Kind = Shape::Kind;
+    if (A.kind == Kind::Box && B.kind == Kind::Box)
+    {
+        ++d.narrow;
+        return obbOverlap(ta.linear(), ta.translation(), A.half, tb.linear(), tb.translation(), B.half);
+    }
+    const bool convexA = A.kind == Kind::Box || A.kind == Kind::Cylinder;
+    const bool convexB = B.kind == Kind::Box || B.kind == Kind::Cylinder;
+    if (convexA && convexB)
+    {
+        ++d.narrow;
+        const CcdShape ca(A, ta), cb(B, tb);
+        return fcl::detail::GJKCollide<double>(ca.object, ca.support, &fcl::detail::centerShape, cb.object,
+                                               cb.support, &fcl::detail::centerShape, 500, d.request.gjk_tolerance,
+                                               nullptr, nullptr, nullptr);
+    }
+    return fclCollide(d, A.geom.get(), ta, B.geom.get(), tb);
+}
+
 /// Ground height for this pose (FollowSoles: lowest raw point of the contact links).
 inline double groundAt(const Impl& m, DImpl& d, const robots::Data& kin)
 {
@@ -740,10 +800,7 @@ inline bool linkPairCollides(const Impl& m, DImpl& d, const robots::Data& kin, i
     ensureLinkShapes(m, d, kin, b);
     for (int sa = ga.first; sa < ga.first + ga.count; ++sa)
         for (int sb = gb.first; sb < gb.first + gb.count; ++sb)
-            if (shapesMayTouch(m, d, sa, sb) &&
-                (certainTouch(m, d, sa, sb) ||
-                 fclCollide(d, m.shapes[static_cast<size_t>(sa)].geom.get(), d.shapeTf[static_cast<size_t>(sa)],
-                            m.shapes[static_cast<size_t>(sb)].geom.get(), d.shapeTf[static_cast<size_t>(sb)])))
+            if (shapesMayTouch(m, d, sa, sb) && (certainTouch(m, d, sa, sb) || shapesCollide(m, d, sa, sb)))
                 return true;
     return false;
 }
@@ -772,8 +829,7 @@ bool selfCollisionFast(const Impl& m, DImpl& d, const robots::Data& kin)
     if (certain)
         return true;
     for (const auto& c : d.candidates)
-        if (fclCollide(d, m.shapes[static_cast<size_t>(c.sa)].geom.get(), d.shapeTf[static_cast<size_t>(c.sa)],
-                       m.shapes[static_cast<size_t>(c.sb)].geom.get(), d.shapeTf[static_cast<size_t>(c.sb)]))
+        if (shapesCollide(m, d, c.sa, c.sb))
             return true;
     return false;
 }
