@@ -203,3 +203,25 @@ TEST(HotPaths, MapQueriesDoNotAllocateAndSamplingAllocationsDoNotGrowWithSamples
     EXPECT_EQ(n, 0);
     EXPECT_GT(within, 0);
 }
+
+TEST(HotPaths, StanceMapSamplingAllocationsDoNotGrowWithSamples)
+{
+    // srm::kStanceGroup: per sample both legs solved, full FK with the root pose, collision and CoM (issue 7).
+    const Hubo& h = hubo();
+    auto build = [&](std::uint64_t samples, long& count) {
+        srm::BuildOptions o;
+        o.group = srm::kStanceGroup;
+        o.ee = "ball";
+        o.samples = samples;
+        o.threads = 1;
+        srm::SrmBuilder builder(h.model, o);
+        srm::BuildStats stats;
+        count = allocationsOf([&] { builder.buildBytes(&stats); });
+        return stats.kept;
+    };
+    long small = 0, large = 0;
+    const std::uint64_t keptSmall = build(10000, small), keptLarge = build(40000, large);
+    EXPECT_GT(keptLarge, keptSmall);
+    // 30,000 more samples: a per-sample allocation would add 30,000; growth by doubling adds a handful.
+    EXPECT_LT(large - small, 200) << small << " vs " << large;
+}

@@ -12,7 +12,6 @@ if(THROWKIT_HAVE_THROW_PLANNER)
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   throwkit_add_test(test_stance_map SOURCES test_stance_map.cpp LIBS throwkit::planners
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
-  throwkit_add_test(test_stance_hot_path SOURCES test_stance_hot_path.cpp LIBS throwkit::srm)
   throwkit_add_test(test_throw_cli SOURCES test_throw_cli.cpp LIBS nlohmann_json::nlohmann_json
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   add_dependencies(test_throw_cli throwkit_cli)
