@@ -68,52 +68,6 @@ void printJson(const nlohmann::json& value)
     std::cout << value.dump(2) << "\n";
 }
 
-void writeFileAtomic(const std::string& path, const std::string& content)
-{
-    const fs::path target(path);
-    fs::path dir = target.parent_path();
-    if (dir.empty())
-        dir = ".";
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        throw InputError("cannot write '" + path + "': folder '" + dir.string() + "' does not exist");
-    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    const int fd = ::mkstemp(buf.data());
-    if (fd < 0)
-        throw InputError("cannot write '" + path + "': " + std::strerror(errno));
-    const std::string tmp(buf.data());
-    size_t done = 0;
-    while (done < content.size())
-    {
-        const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-        if (w < 0)
-        {
-            if (errno == EINTR)
-                continue;
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            throw InputError("cannot write '" + path + "': " + why);
-        }
-        done += static_cast<size_t>(w);
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0)
-    {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmp.c_str());
-        throw InputError("cannot write '" + path + "': " + why);
-    }
-    ::chmod(tmp.c_str(), 0644);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmp.c_str());
-        throw InputError("cannot write '" + path + "': " + why);
-    }
-}
-
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& flag)
 {
     std::vector<double> out;

@@ -1,6 +1,7 @@
 // throwkit CLI -- helpers shared by every command (flags, JSON output, atomic writes, error mapping).
 #pragma once
 
+#include <throwkit/robots/files.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/model.hpp>
 
@@ -43,9 +44,8 @@ Eigen::VectorXd jointsFromOptions(const robots::Model& model, const RobotOptions
 /// Print one JSON object on stdout (pretty, newline-terminated).
 void printJson(const nlohmann::json& value);
 
-/// Write `content` to `path` through a temporary file in the same folder and a rename, so no reader ever
-/// sees half a file. \throws InputError naming the path when the folder is unwritable or the write fails.
-void writeFileAtomic(const std::string& path, const std::string& content);
+/// Every command's output goes through the crash-safe writer (temporary file, fsync, rename).
+using robots::writeFileAtomic;
 
 /// Parse "x,y,z" (or n comma-separated numbers) from a flag value. \throws InputError naming the flag.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& flag);

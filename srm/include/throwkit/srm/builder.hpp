@@ -24,6 +24,7 @@
 #include <throwkit/srm/map.hpp>
 
 #include <throwkit/collision/checker.hpp>
+#include <throwkit/robots/files.hpp>
 #include <throwkit/robots/model.hpp>
 
 #include <cstdint>
@@ -124,9 +125,8 @@ private:
 /// \return the merged map's info.
 MapInfo mergeShards(const std::vector<std::string>& inputs, const std::string& output);
 
-/// Write bytes through a temporary file in the same folder, fsync and rename (a reader never sees half a
-/// file; on any failure the temporary file is removed). \throws InputError naming `path` and the cause.
-void writeFileAtomic(const std::string& path, const void* data, std::size_t size);
+/// The crash-safe writer the maps use (temporary file, fsync, rename; robots/files.hpp).
+using robots::writeFileAtomic;
 
 /// Delete the temporary files writeFileAtomic() left in `dir` when its process died before the rename (a
 /// SIGKILL mid-write); files of writers still at work are kept (they hold a lock). Returns how many it removed.
