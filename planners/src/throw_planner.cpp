@@ -519,8 +519,10 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             {
                 const std::uint32_t idx = map.randomPose(replay);
                 const Eigen::Vector3d P = map.position(idx);
-                bool inMap = true;
-                for (double t = 0; inMap && t <= fullProfile.duration() + 1e-12; t += dt)
+                // The release is the drawn point; the line's ends fail most often, so they go first.
+                bool inMap = map.withinDistance(P + fullProfile.at(0).position * u, d) &&
+                             map.withinDistance(P + fullProfile.at(fullProfile.duration()).position * u, d);
+                for (double t = dt; inMap && t < fullProfile.duration(); t += dt)
                     inMap = map.withinDistance(P + fullProfile.at(t).position * u, d);
                 if (!inMap)
                     continue;
