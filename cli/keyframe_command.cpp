@@ -22,7 +22,9 @@ struct KeyframeArgs
     RobotOptions robot;
     std::string file, out;
     double wristBoost = NAN;
-    bool json = false, step = false;
+    double stepLength = 0.10;         ///< seed 002 Fig. 12, as `throw plan --step-length`
+    double stepReleaseOffset = NAN;   ///< NaN: searched (planners::keyframeStepOffsets)
+    bool json = false, step = false, stepLengthGiven = false, stepOffsetGiven = false;
 };
 
 double number(const nlohmann::json& v, const std::string& field)
@@ -144,14 +146,31 @@ void registerKeyframeCommand(CLI::App& app)
     kf->add_option("file", args->file, "key-frame file (JSON: frames with name, time, joints; release)")->required();
     kf->add_option("--wrist-boost", args->wristBoost,
                    "spring-loaded wrist: speed added along the release [m/s] (default: the file's, else 0)");
-    kf->add_flag("--step", args->step, "key-frame throw with a step (needs the whole-body planner)");
+    kf->add_flag("--step", args->step,
+                 "key-frame throw with a forward step of the left foot (the walking module's stepping stance, as "
+                 "`throw plan --step`): the key-frame upper body over the stepping base, legs solved each sample");
+    kf->add_option("--step-length", args->stepLength, "with --step: step length [m] (default 0.10, seed 002)")
+        ->each([a = args.get()](const std::string&) { a->stepLengthGiven = true; });
+    kf->add_option("--step-release-offset", args->stepReleaseOffset,
+                   "with --step: release time minus the step's landing [s] (default: searched from lift-off to "
+                   "0.5 s after landing, every 0.025 s, for the fastest release that passes every check; ties within 0.005 m/s "
+                   "go to the larger ZMP margin)")
+        ->each([a = args.get()](const std::string&) { a->stepOffsetGiven = true; });
     kf->add_option("-o,--output", args->out, "output folder for plan.json, trajectory.csv/.traj and figures");
     kf->add_flag("--json", args->json, "print plan.json on stdout");
     kf->callback([args]() {
         const KeyframeArgs& a = *args;
-        if (a.step)
-            throw InputError("--step: the key-frame throw with a step is not implemented yet (issue 7)");
+        if (!a.step && (a.stepLengthGiven || a.stepOffsetGiven))
+            throw InputError(std::string(a.stepLengthGiven ? "--step-length" : "--step-release-offset") +
+                             ": only with --step");
+        if (a.step && !(std::isfinite(a.stepLength) && a.stepLength >= 0 && a.stepLength <= 0.5))
+            throw InputError("--step-length: must be a number of metres in [0, 0.5]");
+        if (a.step && a.stepOffsetGiven && !(std::isfinite(a.stepReleaseOffset) && std::fabs(a.stepReleaseOffset) <= 2))
+            throw InputError("--step-release-offset: must be a number of seconds in [-2, 2]");
         planners::KeyframeRequest req = readKeyframeFile(a.file);
+        req.step = a.step;
+        req.stepOptions.length = a.stepLength;
+        req.stepReleaseOffset = a.stepReleaseOffset;
         if (!std::isnan(a.wristBoost))
         {
             if (!std::isfinite(a.wristBoost) || a.wristBoost < 0)
@@ -166,7 +185,9 @@ void registerKeyframeCommand(CLI::App& app)
                                         {"file", a.file},
                                         {"ee", req.ee},
                                         {"wrist_boost", req.wristBoost},
-                                        {"step", false},
+                                        {"step", a.step},
+                                        {"step_length", a.step ? a.stepLength : 0.0},
+                                        {"step_release_offset", num(a.stepReleaseOffset)},
                                         {"release_frame", req.releaseFrame.empty() ? nlohmann::json(nullptr)
                                                                                    : nlohmann::json(req.releaseFrame)},
                                         {"release_time", num(req.releaseTime)}};
@@ -185,6 +206,34 @@ void registerKeyframeCommand(CLI::App& app)
                             {"frames", frames},
                             {"time_offset", kp.timeOffset},
                             {"max_abs_jerk", jerk}};
+        if (a.step)
+        {
+            nlohmann::json contacts = nlohmann::json::array();
+            for (const auto& c : p.contacts)
+                contacts.push_back(c.both() ? "double" : c.left ? "left" : "right");
+            nlohmann::json search = nlohmann::json::array();
+            for (const auto& st : kp.stepSearch)
+                search.push_back({{"release_offset", st.releaseOffset},
+                                  {"speed", st.speed},
+                                  {"zmp_min_margin", num(st.zmpMinMargin)},
+                                  {"com_min_margin", num(st.comMinMargin)},
+                                  {"all_passed", st.allPassed},
+                                  {"failed", st.failed}});
+            out["step"] = {{"length", req.stepOptions.length},
+                           {"side", "left"},
+                           {"single_support", req.stepOptions.singleSupport},
+                           {"double_support", req.stepOptions.doubleSupport},
+                           {"stance_start", kp.stepStart},
+                           {"lift_off", kp.liftOff},
+                           {"landing", kp.landing},
+                           {"release_offset", kp.stepReleaseOffset},
+                           {"release_offset_searched", std::isnan(a.stepReleaseOffset)},
+                           {"base_contribution", vec(kp.baseContribution)},
+                           {"max_leg_torque_ratio", kp.maxLegTorqueRatio},
+                           {"max_leg_torque_joint", kp.maxLegTorqueJoint},
+                           {"search", search},
+                           {"contacts", contacts}};
+        }
         if (!a.out.empty())
             writeThrowOutputs(a.out, model, cm, p, out, model.linkIndex(req.ee), req.ball, req.carryBall);
         if (a.json)
@@ -198,6 +247,14 @@ void registerKeyframeCommand(CLI::App& app)
             if (req.wristBoost > 0)
                 std::printf("; %.3f m/s with the %.2f m/s wrist boost", p.boostedVelocity.norm(), req.wristBoost);
             std::printf("\n");
+            if (a.step)
+                std::printf("step: the left foot %.2f m forward, lift-off at t = %.3f s, landing at %.3f s; release "
+                            "%+.3f s from the landing (%s); the base adds (%.3f, %.3f, %.3f) m/s at the ball; peak leg "
+                            "torque ratio %.3f (%s)\n",
+                            req.stepOptions.length, kp.liftOff, kp.landing, kp.stepReleaseOffset,
+                            std::isnan(a.stepReleaseOffset) ? "searched: the fastest timing that passes every check" : "given",
+                            kp.baseContribution.x(), kp.baseContribution.y(), kp.baseContribution.z(),
+                            kp.maxLegTorqueRatio, kp.maxLegTorqueJoint.c_str());
             printChecks(p.checks);
             std::printf("%s\n", p.checks.allPassed() ? "every check passed" : "NOT every check passed");
             printLanding(p, a.out);

@@ -1,6 +1,8 @@
 #include <throwkit/planners/keyframe.hpp>
 
+#include <throwkit/planners/whole_body.hpp>
 #include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/kinematics.hpp>
 
 #include <Eigen/LU>
 
@@ -53,7 +55,30 @@ void derivativeRow(Eigen::MatrixXd& A, int row, int col0, double tau, int d, dou
     }
 }
 
+/// Actuated joints on the paths from the root to the soles (all false for a model without left_sole/right_sole).
+std::vector<bool> legJoints(const robots::Model& model)
+{
+    std::vector<bool> leg(static_cast<size_t>(model.nq), false);
+    for (const char* sole : {"left_sole", "right_sole"})
+        for (int l = model.linkIndex(sole); l > 0; l = model.links[static_cast<size_t>(l)].parent)
+        {
+            const int k = model.joints[static_cast<size_t>(l)].qIndex;
+            if (k >= 0)
+                leg[static_cast<size_t>(k)] = true;
+        }
+    return leg;
+}
+
 }  // namespace
+
+std::vector<double> keyframeStepOffsets(const StepOptions& o)
+{
+    std::vector<double> out;
+    const double step = 0.025;  // 5 periods of the 200 Hz loop
+    for (int k = static_cast<int>(std::floor(-o.singleSupport / step + 1e-9)); k * step <= 0.5 + 1e-9; ++k)
+        out.push_back(k * step);
+    return out;
+}
 
 QuarticSpline::QuarticSpline(const std::vector<double>& times, const Eigen::MatrixXd& values,
                              const std::vector<bool>& rest)
@@ -232,6 +257,21 @@ void validateKeyframes(const robots::Model& model, const KeyframeRequest& r)
         throw InputError(src + ": rate_hz: must be in (0, 10000] Hz");
     if (!std::isfinite(r.wristBoost) || r.wristBoost < 0)
         throw InputError(src + ": wrist_boost (or --wrist-boost): must be a finite number >= 0 m/s");
+    if (r.step)
+    {
+        if (!(r.stepOptions.length >= 0.0 && r.stepOptions.length <= 0.5))
+            throw InputError("--step-length: " + fmt(r.stepOptions.length) + " m, must be in [0, 0.5]");
+        if (!std::isnan(r.stepReleaseOffset) && !(std::fabs(r.stepReleaseOffset) <= 2.0))
+            throw InputError("--step-release-offset: " + fmt(r.stepReleaseOffset) +
+                             " s, must be a finite number of seconds in [-2, 2] (release time minus the step's landing)");
+        const std::vector<bool> leg = legJoints(model);
+        for (size_t i = 0; i < r.frames.size(); ++i)
+            for (const auto& [name, value] : r.frames[i].joints)
+                if (leg[static_cast<size_t>(model.qIndex(name))])
+                    throw InputError(src + ": frames[" + std::to_string(i) + "].joints." + name +
+                                     ": a leg joint; with --step the legs are solved by the stepping stance, leave "
+                                     "them out of the key frames");
+    }
 }
 
 KeyframePlan planKeyframeThrow(const robots::Model& model, const collision::CollisionModel& cm,
@@ -287,13 +327,155 @@ KeyframePlan planKeyframeThrow(const robots::Model& model, const collision::Coll
     plan.throwEnd = n - 1;
     plan.holdStart = plan.holdEnd = releaseSample;
 
-    plan.base = standingBase(model);
     const int ee = model.linkIndex(r.ee);
-    plan.checks = computeChecks(model, cm, plan.times, plan.q, plan.base, ee, r.carryBall ? r.ball.mass : 0.0,
-                                releaseSample);
-    evaluateRelease(model, plan, ee, releaseSample, r.ball, r.wristBoost, nullptr);
-    plan.timingMs["total"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return out;
+    const double ballMass = r.carryBall ? r.ball.mass : 0.0;
+    if (!r.step)
+    {
+        plan.base = standingBase(model);
+        plan.checks = computeChecks(model, cm, plan.times, plan.q, plan.base, ee, ballMass, releaseSample);
+        evaluateRelease(model, plan, ee, releaseSample, r.ball, r.wristBoost, nullptr);
+        plan.timingMs["total"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        return out;
+    }
+
+    // ---- with the step: the key-frame upper body over the walking module's stepping stance ----------------
+    StepOptions so = r.stepOptions;
+    so.rateHz = r.rateHz;  // one stance sample per trajectory sample
+    const ik::WholeBodyIk wb(model);
+    const SteppingStance stance = planSteppingStance(model, wb, home, so);
+    const int nSt = static_cast<int>(stance.samples.size());
+    const int landing = static_cast<int>(std::lround(stance.singleSupportEnd * r.rateHz));
+    const int liftOff = static_cast<int>(std::lround(stance.singleSupportBegin * r.rateHz));
+    const std::vector<Eigen::VectorXd> kfQ = plan.q;
+    const int nKf = static_cast<int>(kfQ.size());
+    const std::vector<bool> leg = legJoints(model);
+    robots::Data d(model);
+    const auto t1 = std::chrono::steady_clock::now();
+
+    // The plan whose release (key-frame sample `releaseSample`) falls `offset` seconds after the step's landing.
+    // Before its start and after its end each part rests (the spline and the stance both start and end still).
+    auto compose = [&](double offset, KeyframePlan& kp) {
+        const int kRel = std::clamp(landing + static_cast<int>(std::lround(offset * r.rateHz)), 1, nSt - 2);
+        const int preKf = std::max(0, kRel - releaseSample), preSt = std::max(0, releaseSample - kRel);
+        const int total = std::max(nKf + preKf, nSt + preSt);
+        kp = out;
+        ThrowPlan& p = kp.plan;
+        p.times.resize(static_cast<size_t>(total));
+        p.q.resize(static_cast<size_t>(total));
+        p.bases.resize(static_cast<size_t>(total));
+        p.contacts.resize(static_cast<size_t>(total));
+        Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+        Eigen::VectorXd legs = stance.q.front();
+        for (int i = 0; i < total; ++i)
+        {
+            const StanceSample& ss = stance.samples[static_cast<size_t>(std::clamp(i - preSt, 0, nSt - 1))];
+            Eigen::VectorXd qi = kfQ[static_cast<size_t>(std::clamp(i - preKf, 0, nKf - 1))];
+            for (int k = 0; k < model.nq; ++k)
+                if (leg[static_cast<size_t>(k)])
+                    qi[k] = legs[k];  // warm start: the previous sample's legs
+            robots::Transform pelvis = ss.pelvis;
+            try
+            {
+                // Fixed point on the horizontal pelvis shift that puts the whole-body CoM (the key-frame upper body,
+                // legs solved) over the stance's CoM reference, warm-started from the previous sample's shift; the
+                // map contracts as in planSteppingStance (the feet are fixed, ~1/3 of the mass is in the legs).
+                for (int it = 0; it < 30; ++it)
+                {
+                    robots::Transform trial = pelvis;
+                    trial.translation.head<2>() += shift;
+                    wb.solve(trial, ss.leftSole, ss.rightSole, qi, d);
+                    robots::forwardKinematics(model, d, qi, trial);
+                    const Eigen::Vector2d err = ss.comReference.head<2>() - robots::centerOfMass(model, d).head<2>();
+                    shift += err;
+                    if (err.norm() < 1e-10)
+                        break;
+                }
+                pelvis.translation.head<2>() += shift;
+                wb.solve(pelvis, ss.leftSole, ss.rightSole, qi, d);
+            }
+            catch (const InfeasibleError& e)
+            {
+                throw InfeasibleError("key-frame throw with the step: the legs cannot hold the stance at t = " +
+                                      fmt(i / r.rateHz) + " s: " + e.what());
+            }
+            legs = qi;
+            p.times[static_cast<size_t>(i)] = i / r.rateHz;
+            p.q[static_cast<size_t>(i)] = qi;
+            p.bases[static_cast<size_t>(i)] = pelvis;
+            p.contacts[static_cast<size_t>(i)] = ss.contacts;
+        }
+        const int release = releaseSample + preKf;
+        p.base = p.bases.front();
+        p.throwStart = 0;
+        p.throwEnd = total - 1;
+        p.holdStart = p.holdEnd = release;
+        for (int& k : kp.keySamples)
+            k += preKf;
+        kp.timeOffset = out.timeOffset - preKf / r.rateHz;
+        kp.stepReleaseOffset = (kRel - landing) / r.rateHz;
+        kp.stepStart = preSt / r.rateHz;
+        kp.liftOff = (liftOff + preSt) / r.rateHz;
+        kp.landing = (landing + preSt) / r.rateHz;
+        for (int k = 0; k < model.nq; ++k)
+            if (leg[static_cast<size_t>(k)] && std::find(p.groupJoints.begin(), p.groupJoints.end(), model.qName(k)) ==
+                                                    p.groupJoints.end())
+                p.groupJoints.push_back(model.qName(k));
+        p.checks = computeWholeBodyChecks(model, cm, p.times, p.q, p.bases, p.contacts, ee, ballMass, release,
+                                          &kp.maxLegTorqueRatio, &kp.maxLegTorqueJoint);
+        evaluateRelease(model, p, ee, release, r.ball, r.wristBoost, nullptr);
+        // The joints' share: the same samples with the root held where it is at the release.
+        kp.baseContribution =
+            p.release.velocity - ballVelocity(model, p.times, p.q, p.bases[static_cast<size_t>(release)], ee, release);
+    };
+
+    KeyframePlan best;
+    if (!std::isnan(r.stepReleaseOffset))
+        compose(r.stepReleaseOffset, best);
+    else
+    {
+        // The timing of the step: the fastest release among the timings that pass every check, where releases
+        // within kSpeedTie of the fastest count as equally fast and the largest ZMP margin among them wins (a
+        // thin margin is no reason to pick a timing 1 mm/s faster); when none passes, the timing with the largest
+        // ZMP margin (the paper's step broke the ZMP criterion, seed 002 §V).
+        constexpr double kSpeedTie = 0.005;  // [m/s], below the 0.01 m/s the plans print
+        std::vector<StepTiming> tried;
+        std::vector<KeyframePlan> plans;
+        for (double offset : keyframeStepOffsets(so))
+        {
+            KeyframePlan& kp = plans.emplace_back();
+            compose(offset, kp);
+            const PlanChecks& c = kp.plan.checks;
+            StepTiming& st = tried.emplace_back();
+            st.releaseOffset = kp.stepReleaseOffset;
+            st.speed = kp.plan.release.speed;
+            st.zmpMinMargin = c.zmpMinMargin;
+            st.comMinMargin = c.comMinMargin;
+            st.allPassed = c.allPassed();
+            st.failed = describeFailedCheck(c);
+        }
+        double fastest = -1.0;
+        for (const StepTiming& st : tried)
+            if (st.allPassed)
+                fastest = std::max(fastest, st.speed);
+        size_t pick = 0;
+        double bestMargin = -std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < tried.size(); ++k)
+        {
+            const StepTiming& st = tried[k];
+            const bool eligible = fastest < 0 || (st.allPassed && st.speed >= fastest - kSpeedTie);
+            if (eligible && st.zmpMinMargin > bestMargin)
+            {
+                bestMargin = st.zmpMinMargin;
+                pick = k;
+            }
+        }
+        best = std::move(plans[pick]);
+        best.stepSearch = std::move(tried);
+    }
+    best.plan.timingMs["step"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    best.plan.timingMs["total"] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return best;
 }
 
 }  // namespace throwkit::planners

@@ -1,10 +1,13 @@
 // The key-frame throw's quartic interpolation (analytic and finite-difference checks) and its planner.
 #include <throwkit/planners/keyframe.hpp>
+#include <throwkit/planners/whole_body.hpp>
 #include <throwkit/robots/errors.hpp>
+#include <throwkit/robots/kinematics.hpp>
 #include <throwkit/robots/loader.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace throwkit;
@@ -154,6 +157,23 @@ planners::KeyframeRequest smallThrow()
     r.releaseFrame = "release";
     return r;
 }
+
+/// validateKeyframes(r) throws an InputError whose message holds `needle` (and `source`, when not empty).
+void expectInputError(const robots::Model& m, const planners::KeyframeRequest& r, const std::string& needle,
+                      const std::string& source)
+{
+    try
+    {
+        planners::validateKeyframes(m, r);
+        ADD_FAILURE() << "no error for " << needle;
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        if (!source.empty())
+            EXPECT_NE(std::string(e.what()).find(source), std::string::npos) << e.what();
+    }
+}
 }  // namespace
 
 TEST(KeyframePlanner, SamplesPassThroughTheKeyPosesAndReleaseThere)
@@ -197,16 +217,7 @@ TEST(KeyframePlanner, BadRequestsNameTheFieldAndWhy)
 {
     const auto& m = hubo();
     auto expectError = [&](const planners::KeyframeRequest& r, const std::string& needle) {
-        try
-        {
-            planners::validateKeyframes(m, r);
-            ADD_FAILURE() << "no error for " << needle;
-        }
-        catch (const InputError& e)
-        {
-            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-            EXPECT_NE(std::string(e.what()).find("test.json"), std::string::npos) << e.what();
-        }
+        expectInputError(m, r, needle, "test.json");
     };
     auto r = smallThrow();
     r.frames[1].joints["XYZ"] = 0.1;
@@ -260,4 +271,158 @@ TEST(KeyframePlanner, ReleaseAtANamedTimeBetweenKeyFrames)
         EXPECT_LT((p.q[i] - kp.spline.evaluate(p.times[i] + kp.timeOffset)).cwiseAbs().maxCoeff(), 1e-12) << i;
     EXPECT_LT((p.q.front() - m.homeConfiguration()).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_GE(p.times.back() + kp.timeOffset, 1.5 - 1e-9);
+}
+
+// ---- the key-frame throw with the step -----------------------------------------------------------------------
+
+namespace
+{
+/// World pose of a sole at sample i, from FK of the plan's own samples (joints and base pose).
+robots::Transform solePose(const robots::Model& m, const planners::ThrowPlan& p, size_t i, const char* sole)
+{
+    robots::Data d(m);
+    robots::forwardKinematics(m, d, p.q[i], p.bases[i]);
+    return d.linkPose[static_cast<size_t>(m.linkIndex(sole))];
+}
+}  // namespace
+
+TEST(KeyframeStep, FeetStayPutTheLeftFootStepsAndTheReleaseComesFromTheSamples)
+{
+    const auto& m = hubo();
+    const collision::CollisionModel cm(m);
+    auto r = smallThrow();
+    r.step = true;
+    r.stepReleaseOffset = 0.05;  // fixed timing: this test is about the composition, not the search
+    const auto kp = planners::planKeyframeThrow(m, cm, r);
+    const auto& p = kp.plan;
+    ASSERT_EQ(p.bases.size(), p.q.size());
+    ASSERT_EQ(p.contacts.size(), p.q.size());
+    EXPECT_TRUE(kp.stepSearch.empty());
+    EXPECT_NEAR(kp.stepReleaseOffset, 0.05, 1e-9);
+    EXPECT_NEAR(p.times[static_cast<size_t>(p.release.sample)] - kp.landing, 0.05, 1e-9);
+    EXPECT_NEAR(kp.landing - kp.liftOff, r.stepOptions.singleSupport, 0.006);
+    // The key-frame joints are played unchanged at their key samples (the upper body is not touched by the step).
+    EXPECT_NEAR(p.q[static_cast<size_t>(kp.keySamples[1])][m.qIndex("RSP")], 0.6, 1e-9);
+    EXPECT_EQ(p.release.sample, kp.keySamples[2]);
+    // Feet: each foot in contact stays where it is for the whole run of samples it is in contact (single support:
+    // the stance foot; double support within 0.1 mm), and the left foot lands step-length ahead.
+    int single = 0;
+    for (int side = 0; side < 2; ++side)
+    {
+        const char* sole = side == 0 ? "left_sole" : "right_sole";
+        std::vector<robots::Transform> runStart;
+        bool inRun = false;
+        robots::Transform first;
+        for (size_t i = 0; i < p.q.size(); ++i)
+        {
+            const bool c = side == 0 ? p.contacts[i].left : p.contacts[i].right;
+            if (!c)
+            {
+                inRun = false;
+                continue;
+            }
+            const robots::Transform T = solePose(m, p, i, sole);
+            if (!inRun)
+            {
+                first = T;
+                runStart.push_back(T);
+                inRun = true;
+            }
+            const double tol = p.contacts[i].both() ? 1e-4 : 1e-6;
+            single += p.contacts[i].both() ? 0 : 1;
+            EXPECT_LT((T.translation - first.translation).norm(), tol) << sole << " sample " << i;
+            EXPECT_LT((T.rotation - first.rotation).norm(), 1e-4) << sole << " sample " << i;
+            EXPECT_NEAR(T.translation.z(), 0.0, 1e-4) << sole << " sample " << i;
+        }
+        if (side == 0)
+        {
+            ASSERT_EQ(runStart.size(), 2u);  // before the step and after the landing
+            EXPECT_NEAR(runStart[1].translation.x() - runStart[0].translation.x(), r.stepOptions.length, 1e-4);
+            EXPECT_NEAR(runStart[1].translation.y() - runStart[0].translation.y(), 0.0, 1e-4);
+        }
+        else
+            EXPECT_EQ(runStart.size(), 1u);  // the right foot never leaves the ground
+    }
+    EXPECT_GT(single, 60);  // 0.4 s of single support at 200 Hz on the right foot
+    // The base moves (the pelvis carries the CoM onto the front foot), and the release velocity is the FK finite
+    // difference of the samples with their base poses: the base's share is what a fixed root would miss.
+    const int ee = m.linkIndex("ball");
+    const auto rel = static_cast<size_t>(p.release.sample);
+    EXPECT_GT((p.bases.back().translation - p.bases.front().translation).norm(), 0.03);
+    const Eigen::Vector3d v = planners::ballVelocity(m, p.times, p.q, p.bases, ee, p.release.sample);
+    EXPECT_LT((v - p.release.velocity).norm(), 1e-12);
+    const Eigen::Vector3d fixedRoot = planners::ballVelocity(m, p.times, p.q, p.bases[rel], ee, p.release.sample);
+    EXPECT_LT((v - fixedRoot - kp.baseContribution).norm(), 1e-12);
+    EXPECT_GT(kp.baseContribution.norm(), 1e-3);
+    // The checks are those of the samples on the floating base (contacts per sample, the ball carried to release).
+    const auto c = planners::computeWholeBodyChecks(m, cm, p.times, p.q, p.bases, p.contacts, ee, r.ball.mass,
+                                                    p.release.sample);
+    EXPECT_EQ(c.maxTorqueRatio, p.checks.maxTorqueRatio);
+    EXPECT_EQ(c.maxTorqueJoint, p.checks.maxTorqueJoint);
+    EXPECT_EQ(c.zmpMinMargin, p.checks.zmpMinMargin);
+    EXPECT_EQ(c.maxVelocityRatio, p.checks.maxVelocityRatio);
+    // Leg joints are part of the motion now.
+    EXPECT_NE(std::find(p.groupJoints.begin(), p.groupJoints.end(), "LKN"), p.groupJoints.end());
+}
+
+TEST(KeyframeStep, SearchKeepsTheFastestTimingThatPassesEveryCheck)
+{
+    const auto& m = hubo();
+    const collision::CollisionModel cm(m);
+    auto r = smallThrow();
+    r.step = true;
+    const auto kp = planners::planKeyframeThrow(m, cm, r);
+    ASSERT_EQ(kp.stepSearch.size(), planners::keyframeStepOffsets(r.stepOptions).size());
+    bool anyPass = false;
+    double fastest = 0;
+    for (const auto& t : kp.stepSearch)
+        if (t.allPassed)
+        {
+            anyPass = true;
+            fastest = std::max(fastest, t.speed);
+        }
+    if (anyPass)
+    {
+        // The fastest passing timing, or one within 0.005 m/s of it with a larger ZMP margin.
+        EXPECT_TRUE(kp.plan.checks.allPassed());
+        EXPECT_GE(kp.plan.release.speed, fastest - 0.005);
+        for (const auto& t : kp.stepSearch)
+            if (t.allPassed && t.speed >= fastest - 0.005)
+                EXPECT_GE(kp.plan.checks.zmpMinMargin, t.zmpMinMargin);
+    }
+    else
+    {
+        double bestMargin = -1e9;
+        for (const auto& t : kp.stepSearch)
+            bestMargin = std::max(bestMargin, t.zmpMinMargin);
+        EXPECT_DOUBLE_EQ(kp.plan.checks.zmpMinMargin, bestMargin);
+    }
+    // Deterministic: the same request gives the same plan.
+    const auto again = planners::planKeyframeThrow(m, cm, r);
+    EXPECT_EQ(again.stepReleaseOffset, kp.stepReleaseOffset);
+    EXPECT_EQ(again.plan.release.speed, kp.plan.release.speed);
+}
+
+TEST(KeyframeStep, BadStepRequestsNameTheFieldAndWhy)
+{
+    const auto& m = hubo();
+    auto expectError = [&](const planners::KeyframeRequest& r, const std::string& needle) {
+        expectInputError(m, r, needle, "");
+    };
+    auto r = smallThrow();
+    r.step = true;
+    r.frames[1].joints["LKN"] = 0.3;
+    expectError(r, "frames[1].joints.LKN: a leg joint");
+    r = smallThrow();
+    r.step = true;
+    r.stepOptions.length = 0.8;
+    expectError(r, "--step-length");
+    r = smallThrow();
+    r.step = true;
+    r.stepReleaseOffset = INFINITY;
+    expectError(r, "--step-release-offset");
+    // Without the step a leg joint is a key-frame joint like any other.
+    r = smallThrow();
+    r.frames[1].joints["LKN"] = 0.3;
+    EXPECT_NO_THROW(planners::validateKeyframes(m, r));
 }

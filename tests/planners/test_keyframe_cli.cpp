@@ -3,6 +3,8 @@
 #include "../common/cli_runner.hpp"
 
 #include <throwkit/planners/ballistics.hpp>
+#include <throwkit/planners/throw_planner.hpp>
+#include <throwkit/robots/loader.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdlib>
 
 using throwkit::test::runCli;
 
@@ -186,7 +189,86 @@ TEST(KeyframeCli, BadFilesExitTwoNamingFileAndField)
     const auto neg = runCli("throw keyframe " + kOverhand + " --wrist-boost -1");
     EXPECT_EQ(neg.exitCode, 2);
     EXPECT_NE(neg.err.find("--wrist-boost"), std::string::npos);
-    const auto step = runCli("throw keyframe " + kOverhand + " --step");
-    EXPECT_EQ(step.exitCode, 2);
-    EXPECT_NE(step.err.find("--step"), std::string::npos);
+}
+
+TEST(KeyframeCli, MalformedStepFlagsExitTwoNamingTheFlag)
+{
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"--step --step-length -0.1", "--step-length"},
+        {"--step --step-length 0.9", "--step-length"},
+        {"--step --step-length abc", "--step-length"},
+        {"--step --step-length nan", "--step-length"},
+        {"--step-length 0.1", "--step-length: only with --step"},
+        {"--step-release-offset 0.1", "--step-release-offset: only with --step"},
+        {"--step --step-release-offset 5", "--step-release-offset"},
+        {"--step --step-release-offset inf", "--step-release-offset"},
+    };
+    for (const auto& [flags, needle] : cases)
+    {
+        const auto r = runCli("throw keyframe " + kOverhand + " " + flags);
+        EXPECT_EQ(r.exitCode, 2) << flags << "\n" << r.err;
+        EXPECT_FALSE(r.crashed) << flags;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << flags << ": " << r.err;
+    }
+    // A leg joint in a key frame is solved by the stance with --step: the file and the field are named.
+    const std::string path = writeTemp("legjoint", R"({"release": "r", "frames": [{"time": 0},
+        {"name": "r", "time": 0.5, "joints": {"RSP": -0.5, "LKN": 0.2}}, {"time": 1}]})");
+    const auto leg = runCli("throw keyframe " + path + " --step");
+    EXPECT_EQ(leg.exitCode, 2) << leg.err;
+    EXPECT_NE(leg.err.find(path + ": frames[1].joints.LKN: a leg joint"), std::string::npos) << leg.err;
+    std::filesystem::remove(path);
+}
+
+TEST(KeyframeCli, StepThrowReleaseRecomputedFromTrajectoryCsvAndFasterThanWithoutTheStep)
+{
+    const std::string out = std::string(THROWKIT_BINARY_DIR) + "/test-keyframe-step-out";
+    std::filesystem::remove_all(out);
+    ::setenv("THROWKIT_NO_FIGURES", "1", 1);  // the figures are tested above; this test is about the samples
+    const auto r = runCli("throw keyframe " + kOverhand + " --step -o " + out + " --json");
+    ::unsetenv("THROWKIT_NO_FIGURES");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto plan = nlohmann::json::parse(r.out);
+    const auto flat = runCli("throw keyframe " + kOverhand + " --json");
+    ASSERT_EQ(flat.exitCode, 0) << flat.err;
+    const double stepSpeed = plan["release"]["speed"].get<double>();
+    const double flatSpeed = nlohmann::json::parse(flat.out)["release"]["speed"].get<double>();
+    // The step's timing was searched; the plan kept passes every check (the search keeps such a timing first).
+    EXPECT_TRUE(plan["step"]["release_offset_searched"].get<bool>());
+    EXPECT_TRUE(plan["checks"]["all_passed"].get<bool>()) << plan["checks"].dump();
+    EXPECT_GT(stepSpeed, flatSpeed) << "the step adds " << plan["step"]["base_contribution"].dump();
+    // trajectory.csv carries the base pose; the release velocity recomputed from its rows (FK of the ball frame
+    // with each row's base pose, central difference) is plan.json's.
+    const auto model = throwkit::robots::loadModel(std::string(THROWKIT_SOURCE_DIR) + "/robots/hubo_khr4/hubo_khr4.urdf");
+    std::ifstream csv(out + "/trajectory.csv");
+    std::string line;
+    std::getline(csv, line);
+    ASSERT_EQ(line.rfind("t,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,", 0), 0u) << line;
+    std::vector<double> times;
+    std::vector<Eigen::VectorXd> q;
+    std::vector<throwkit::robots::Transform> bases;
+    while (std::getline(csv, line))
+    {
+        std::vector<double> f;
+        for (std::stringstream ls(line); std::getline(ls, line, ',');)
+            f.push_back(std::stod(line));
+        ASSERT_EQ(f.size(), static_cast<size_t>(8 + model.nq));
+        times.push_back(f[0]);
+        throwkit::robots::Transform b;
+        b.translation = Eigen::Vector3d(f[1], f[2], f[3]);
+        b.rotation = Eigen::Quaterniond(f[4], f[5], f[6], f[7]).normalized().toRotationMatrix();
+        bases.push_back(b);
+        q.push_back(Eigen::Map<const Eigen::VectorXd>(f.data() + 8, model.nq));
+    }
+    const int rel = plan["release"]["sample"].get<int>();
+    ASSERT_GT(rel, 0);
+    ASSERT_LT(rel + 1, static_cast<int>(q.size()));
+    const Eigen::Vector3d v = throwkit::planners::ballVelocity(model, times, q, bases, model.linkIndex("ball"), rel);
+    EXPECT_LT((v - vec3(plan["release"]["velocity"])).norm(), 1e-6) << v.transpose();
+    EXPECT_GT((bases.back().translation - bases.front().translation).norm(), 0.03);  // the base moved
+    // Per-sample contacts are exported, with a single support on the right foot while the left one steps.
+    const auto contacts = plan["step"]["contacts"].get<std::vector<std::string>>();
+    EXPECT_EQ(contacts.size(), q.size());
+    EXPECT_GT(std::count(contacts.begin(), contacts.end(), "right"), 60);
+    EXPECT_EQ(std::count(contacts.begin(), contacts.end(), "left"), 0);
+    std::filesystem::remove_all(out);
 }

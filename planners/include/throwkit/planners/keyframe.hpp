@@ -20,6 +20,7 @@
 
 #include <throwkit/collision/checker.hpp>
 #include <throwkit/planners/ballistics.hpp>
+#include <throwkit/planners/stance.hpp>
 #include <throwkit/planners/throw_planner.hpp>
 #include <throwkit/robots/model.hpp>
 
@@ -91,6 +92,28 @@ struct KeyframeRequest
     bool carryBall = true;            ///< the ball's mass loads the hand in the torque check until release
     double wristBoost = 0.0;          ///< [m/s] spring-loaded wrist: added along the release direction
     std::uint64_t seed = 0;           ///< echoed (the key-frame throw has no random choice)
+    /// The key-frame throw with a forward step (seed 002 §V: "stepped forward 10cm with the left [foot]", which
+    /// raised the key-frame throw from 4.8 to 7.1 m/s). The key-frame joints (upper body) play over the walking
+    /// module's stepping stance (planSteppingStance, as `throw plan --step`); per sample the pelvis is shifted
+    /// horizontally until the whole-body CoM (with the key-frame upper body) is over the stance's CoM reference,
+    /// and the legs are solved by WholeBodyIk. Leg joints must not be named in the key frames then.
+    bool step = false;
+    StepOptions stepOptions;          ///< length (--step-length), timings; rate is set to rateHz
+    /// Release time relative to the step's landing (end of single support) [s]. NaN (default): searched over
+    /// keyframeStepOffsets(): among the timings that pass every check, the fastest release (releases within
+    /// 0.005 m/s of it count as ties, broken by the larger ZMP margin); when none passes, the timing with the
+    /// largest ZMP margin. See robots/hubo_khr4/README.md, "Key-frame throws with the step".
+    double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// One timing of the step tried by planKeyframeThrow (--step without a fixed offset).
+struct StepTiming
+{
+    double releaseOffset = 0.0;   ///< release time - landing time [s]
+    double speed = 0.0;           ///< release speed, joints and base [m/s]
+    double zmpMinMargin = 0.0, comMinMargin = 0.0;  ///< [m]
+    bool allPassed = false;
+    std::string failed;           ///< describeFailedCheck(), empty when every check passes
 };
 
 /// The key-frame throw, sampled at rateHz with the same checks and release evaluation as planThrow().
@@ -101,7 +124,19 @@ struct KeyframePlan
     std::vector<int> keySamples;       ///< the sample of each key frame
     std::vector<double> maxAbsJerk;    ///< per actuated joint [rad/s^3], exact
     double timeOffset = 0.0;           ///< trajectory time = key-frame time - timeOffset
+    // With the step (request.step): plan.bases, plan.contacts per sample and where the step lies.
+    double stepReleaseOffset = std::numeric_limits<double>::quiet_NaN();  ///< release - landing [s]
+    double stepStart = 0.0;            ///< trajectory time of the stance's t = 0 (the weight shift begins)
+    double liftOff = 0.0, landing = 0.0;  ///< trajectory times of the single support [s]
+    std::vector<StepTiming> stepSearch;  ///< the timings tried (empty when the offset was given)
+    Eigen::Vector3d baseContribution = Eigen::Vector3d::Zero();  ///< release velocity minus the fixed-base one [m/s]
+    double maxLegTorqueRatio = 0.0;
+    std::string maxLegTorqueJoint;
 };
+
+/// Release offsets (release - landing, seconds) tried when KeyframeRequest::stepReleaseOffset is NaN: from
+/// the lift-off of a 0.4 s single support to 0.5 s after the landing, every 0.025 s (5 control periods).
+std::vector<double> keyframeStepOffsets(const StepOptions& options);
 
 /// Validate a request against the model (unknown joints, mimic joints, times not increasing or not finite,
 /// values outside the joint limits or not finite, an unknown release frame or a release time outside the
