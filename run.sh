@@ -6,7 +6,8 @@
 #
 # The first pitch needs about 9.5 m/s at 45 degrees. When the model cannot reach the plate within its limits
 # (today it cannot), the job says so, asks `throw max-speed` for the fastest whole-body throw with the step at
-# 45 degrees and its binding limit, and plans that throw instead (every check true).
+# 45 degrees and its binding limit, and plans that throw instead (every check true). The last lines printed say
+# the release speed reached without the wrist boost and the binding limit.
 set -euo pipefail
 cd "$(dirname "$0")"
 ./scripts/install_deps.sh
@@ -39,12 +40,31 @@ first_pitch() {
   for s in $(/usr/bin/python3 -c "v=float('$speed'); print(' '.join('%.3f' % (v - 0.05 * i) for i in range(8)))"); do
     if $tk throw plan --speed "$s" --elevation-deg 45 --step --rise "$rise" -o "$out" "$@"; then
       echo "results/first_pitch/: a ${s} m/s whole-body throw with the step, not the first pitch (needs about 9.5 m/s)."
+      FIRST_PITCH_LIMIT="$limit (above $(printf '%.2f' "$speed") m/s, throw max-speed)"
       return 0
     fi
   done
   return 1
 }
+FIRST_PITCH_LIMIT="none (the plate was reached)"
 first_pitch "$@"
-# The key-frame baseline (seed 002 §III-D: the shipped overhand key frames) and Table I from runs of our planners.
+# The key-frame baseline (seed 002 §III-D: the shipped overhand key frames), alone and with the step, and Table I
+# from runs of our planners.
 $tk throw keyframe robots/hubo_khr4/overhand_keyframes.json -o results/keyframe_overhand
+$tk throw keyframe robots/hubo_khr4/overhand_keyframes.json --step -o results/keyframe_step
 /usr/bin/python3 scripts/table1.py --throwkit "$tk" -o results/table1.md
+# What the first pitch reached, from the plan.json files just written (joints and base only, no wrist boost).
+/usr/bin/python3 - "$out/plan.json" results/keyframe_step/plan.json "$FIRST_PITCH_LIMIT" <<'PY'
+import json, sys
+p, k = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+r, c = p["release"], p["checks"]
+print()
+print("== first pitch (results/first_pitch/) ==")
+print("release speed without the wrist boost: %.2f m/s at %.1f deg elevation (the plate needs about 9.5 m/s)"
+      % (r["speed"], r["elevation_deg"]))
+print("every check true: %s; binding limit: %s" % ("yes" if c["all_passed"] else "NO", sys.argv[3]))
+print("ball lands %.2f m ahead; crosses the plate: %s" % (p["ball"]["landing"][0], "yes" if p["ball"]["crosses_plate"] else "no"))
+kr = k["release"]
+print("key-frame throw with the step (results/keyframe_step/): %.2f m/s without the wrist boost at %.1f deg, every "
+      "check true: %s" % (kr["speed"], kr["elevation_deg"], "yes" if k["checks"]["all_passed"] else "NO"))
+PY

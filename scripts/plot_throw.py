@@ -53,7 +53,8 @@ def throw_window(t, plan):
 def title_of(plan):
     req = plan["request"]
     if req.get("method") == "keyframe":
-        return "key-frame %s" % os.path.basename(req.get("file", ""))
+        return "key-frame %s%s" % (os.path.basename(req.get("file", "")),
+                                   ", with a %.2f m step" % req.get("step_length", 0) if req.get("step") else "")
     return "SRM %s, seed %d" % (req.get("group", "?"), plan.get("seed", 0))
 
 

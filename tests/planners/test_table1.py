@@ -2,7 +2,7 @@
 """ctest: scripts/table1.py's numbers equal what the plans it ran report.
 
 usage: test_table1.py THROWKIT SRM_CACHE_DIR WORK_DIR
-Runs the table on 2 seeds (3.0 m/s, the speed the arm-and-waist planner reaches), then recomputes every number
+Runs the table on 2 seeds (3.0 m/s for the arm and waist, the script's default whole-body speeds), then recomputes every number
 of table1.json from the plan.json / skeleton.csv files it kept and checks the Markdown shows them.
 """
 import csv
@@ -71,11 +71,15 @@ def main(tk, cache, work):
     if checked < 2:
         fail("fewer than two rows had plans to check")
     # The shipped key-frame throw: its row is the plan throw keyframe reports.
-    kf = data["keyframe"]
-    direct = subprocess.run([tk, "throw", "keyframe", os.path.join(ROOT, "robots", "hubo_khr4", "overhand_keyframes.json"),
-                             "--json"], capture_output=True, text=True, env=dict(os.environ, THROWKIT_NO_FIGURES="1"))
-    if direct.returncode != 0 or abs(json.loads(direct.stdout)["release"]["speed"] - kf["stats"]["eef_velocity"]) > 1e-12:
-        fail("the key-frame row differs from a direct `throw keyframe` run")
+    # The shipped key-frame throw, alone and with the step: each row is the plan `throw keyframe` reports.
+    for key, extra in (("keyframe", []), ("keyframe_step", ["--step"])):
+        direct = subprocess.run([tk, "throw", "keyframe", os.path.join(ROOT, "robots", "hubo_khr4",
+                                                                         "overhand_keyframes.json"), "--json"] + extra,
+                                capture_output=True, text=True, env=dict(os.environ, THROWKIT_NO_FIGURES="1"))
+        st = data[key]["stats"]
+        if direct.returncode != 0 or st is None or \
+                abs(json.loads(direct.stdout)["release"]["speed"] - st["eef_velocity"]) > 1e-12:
+            fail("the %s row differs from a direct `throw keyframe %s` run" % (key, " ".join(extra)))
     shutil.rmtree(work, ignore_errors=True)
     print("table1.py: %d rows checked against their plans" % checked)
 
