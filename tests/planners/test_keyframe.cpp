@@ -47,9 +47,13 @@ TEST(QuarticSpline, PassesThroughEveryKeyAtItsTime)
         const Eigen::VectorXd y = s.evaluate(t[static_cast<size_t>(i)]);
         // From both neighbouring segments' polynomials too.
         if (i > 0)
+        {
             EXPECT_LT((s.evaluateOnSegment(i - 1, t[static_cast<size_t>(i)], 0) - y).cwiseAbs().maxCoeff(), 1e-9) << i;
+        }
         if (i < s.segments())
+        {
             EXPECT_LT((s.evaluateOnSegment(i, t[static_cast<size_t>(i)], 0) - y).cwiseAbs().maxCoeff(), 1e-9) << i;
+        }
     }
     EXPECT_NEAR(s.evaluate(0.4)[0], 1.2, 1e-9);
     EXPECT_NEAR(s.evaluate(1.1)[1], 2.0, 1e-9);
@@ -128,7 +132,9 @@ TEST(QuarticSpline, SymmetricKeysGiveASymmetricMotion)
     const QuarticSpline s(t, y);
     // Symmetric data, symmetric spline: p(1 - u) = p(1 + u).
     for (double u : {0.1, 0.37, 0.8})
+    {
         EXPECT_NEAR(s.evaluate(1 - u)[0], s.evaluate(1 + u)[0], 1e-9) << u;
+    }
     EXPECT_NEAR(s.evaluate(1.0, 1)[0], 0.0, 1e-9);
 }
 
@@ -171,7 +177,9 @@ void expectInputError(const robots::Model& m, const planners::KeyframeRequest& r
     {
         EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         if (!source.empty())
+        {
             EXPECT_NE(std::string(e.what()).find(source), std::string::npos) << e.what();
+        }
     }
 }
 }  // namespace
@@ -268,7 +276,9 @@ TEST(KeyframePlanner, ReleaseAtANamedTimeBetweenKeyFrames)
     EXPECT_GT(kp.timeOffset, -0.005);
     // The samples are the spline at their key-frame times; the lead-in before the first key rests there.
     for (size_t i = 0; i < p.q.size(); i += 17)
+    {
         EXPECT_LT((p.q[i] - kp.spline.evaluate(p.times[i] + kp.timeOffset)).cwiseAbs().maxCoeff(), 1e-12) << i;
+    }
     EXPECT_LT((p.q.front() - m.homeConfiguration()).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_GE(p.times.back() + kp.timeOffset, 1.5 - 1e-9);
 }
@@ -388,7 +398,9 @@ TEST(KeyframeStep, SearchKeepsTheFastestTimingThatPassesEveryCheck)
         EXPECT_GE(kp.plan.release.speed, fastest - 0.005);
         for (const auto& t : kp.stepSearch)
             if (t.allPassed && t.speed >= fastest - 0.005)
+            {
                 EXPECT_GE(kp.plan.checks.zmpMinMargin, t.zmpMinMargin);
+            }
     }
     else
     {

@@ -117,13 +117,19 @@ TEST(KeyframeCli, BallFlownFromTheExportedReleaseStateLandsWherePlanJsonSays)
         EXPECT_LT((f.landing - vec3(plan["ball"]["landing"])).norm(), 1e-6);
         const double travelled = (f.landing - p).head<2>().norm();
         if (plan["ball"]["crosses_plate"].get<bool>())
+        {
             EXPECT_GE(travelled, plan["ball"]["plate_distance"].get<double>());
+        }
         else
             EXPECT_LT(travelled, plan["ball"]["plate_distance"].get<double>() + 0.3);
         if (boost == "6.0")
+        {
             EXPECT_TRUE(plan["ball"]["crosses_plate"].get<bool>()) << travelled;
+        }
         if (boost == "0")
+        {
             EXPECT_FALSE(plan["ball"]["crosses_plate"].get<bool>()) << travelled;
+        }
     }
 }
 
