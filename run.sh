@@ -29,18 +29,19 @@ first_pitch() {
   echo
   echo "The first pitch (home plate at 9.22 m, 45 degrees) is beyond the Hubo's published joint limits (the reason"
   echo "is above). Searching the fastest whole-body throw with the step at 45 degrees (throw max-speed) ..."
-  local best speed rise limit
+  local best speed rise limit failed
   best=$($tk throw max-speed --elevation-deg 45 --mode whole_body --json)
   speed=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m["speed"])' <<<"$best")
   rise=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m.get("rise", 0.08))' <<<"$best")
   limit=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; print(m["binding_limit"])' <<<"$best")
+  failed=$(/usr/bin/python3 -c 'import json,sys; m=json.load(sys.stdin)["modes"]["whole_body"]; f=m.get("failed_speed"); print("?" if f is None else "%.2f" % f)' <<<"$best")
   echo "Fastest whole-body throw with the step: ${speed} m/s (binding limit: ${limit}). Planning it instead."
   # max-speed reports the highest speed it planned with some seed; step down until the default seed plans too.
   local s
   for s in $(/usr/bin/python3 -c "v=float('$speed'); print(' '.join('%.3f' % (v - 0.05 * i) for i in range(8)))"); do
     if $tk throw plan --speed "$s" --elevation-deg 45 --step --rise "$rise" -o "$out" "$@"; then
       echo "results/first_pitch/: a ${s} m/s whole-body throw with the step, not the first pitch (needs about 9.5 m/s)."
-      FIRST_PITCH_LIMIT="$limit (above $(printf '%.2f' "$speed") m/s, throw max-speed)"
+      FIRST_PITCH_LIMIT="$limit, what stopped throw max-speed at ${failed} m/s (it reached ${speed} m/s)"
       return 0
     fi
   done
