@@ -1,4 +1,4 @@
-add_library(ik src/tracker.cpp src/capacity.cpp src/leg_ik.cpp)
+add_library(ik src/tracker.cpp src/capacity.cpp)
 add_library(throwkit::ik ALIAS ik)
 set_target_properties(ik PROPERTIES OUTPUT_NAME throwkit_ik EXPORT_NAME ik)
 target_include_directories(ik PUBLIC

@@ -5,7 +5,8 @@ add_library(robots
   src/dynamics.cpp
   src/balance.cpp
   src/joint_parser.cpp
-  src/files.cpp)
+  src/files.cpp
+  src/leg_ik.cpp)
 add_library(throwkit::robots ALIAS robots)
 set_target_properties(robots PROPERTIES OUTPUT_NAME throwkit_robots EXPORT_NAME robots)
 target_include_directories(robots PUBLIC

@@ -17,7 +17,7 @@ target_include_directories(srm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(srm
-  PUBLIC throwkit::robots throwkit::collision throwkit::ik Threads::Threads
+  PUBLIC throwkit::robots throwkit::collision Threads::Threads
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:throwkit_warnings>)
 install(TARGETS srm EXPORT throwkit-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

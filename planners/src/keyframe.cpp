@@ -341,7 +341,7 @@ KeyframePlan planKeyframeThrow(const robots::Model& model, const collision::Coll
     // ---- with the step: the key-frame upper body over the walking module's stepping stance ----------------
     StepOptions so = r.stepOptions;
     so.rateHz = r.rateHz;  // one stance sample per trajectory sample
-    const ik::WholeBodyIk wb(model);
+    const robots::WholeBodyIk wb(model);
     const SteppingStance stance = planSteppingStance(model, wb, home, so);
     const int nSt = static_cast<int>(stance.samples.size());
     const int landing = static_cast<int>(std::lround(stance.singleSupportEnd * r.rateHz));

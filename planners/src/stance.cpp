@@ -56,7 +56,7 @@ StandingStance standingStance(const robots::Model& model, const Eigen::VectorXd&
     return s;
 }
 
-SteppingStance planSteppingStance(const robots::Model& model, const ik::WholeBodyIk& ik, const Eigen::VectorXd& q,
+SteppingStance planSteppingStance(const robots::Model& model, const robots::WholeBodyIk& ik, const Eigen::VectorXd& q,
                                   const StepOptions& o)
 {
     if (!(o.length >= 0.0 && o.length <= 0.5))

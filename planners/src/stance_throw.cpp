@@ -6,7 +6,7 @@
 #include <throwkit/planners/whole_body.hpp>
 
 #include <throwkit/ik/capacity.hpp>
-#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/leg_ik.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
 #include <throwkit/srm/builder.hpp>
@@ -65,7 +65,7 @@ StanceMapLayout stanceMapLayout(const robots::Model& model, const srm::SparseRea
     if (I.frame != "world" || n < 15 || I.joints[n - 2].name != "base_pitch" || I.joints[n - 1].name != "base_z")
         throw InputError(name + " is not a stance map (frame '" + I.frame +
                          "', its last columns must be base_pitch and base_z)");
-    const ik::WholeBodyIk wb(model);
+    const robots::WholeBodyIk wb(model);
     StanceMapLayout L;
     const size_t nArm = n - 14;
     for (size_t k = 0; k < nArm; ++k)
@@ -233,7 +233,7 @@ WholeBodyPlan planStanceOnce(const robots::Model& model, const collision::Collis
     const StanceMapLayout L = stanceMapLayout(model, map, req.ee);
     if (map.empty())
         throw InfeasibleError("the map '" + map.path() + "' holds no poses");
-    const ik::WholeBodyIk wb(model);
+    const robots::WholeBodyIk wb(model);
     const srm::StanceFrame& F = L.frame;
     const Eigen::VectorXd home = model.homeConfiguration();
     const int hipPitchL = wb.leg(0).qIndices()[2], hipPitchR = wb.leg(1).qIndices()[2];

@@ -248,7 +248,7 @@ WholeBodyPlan planOnce(const robots::Model& model, const collision::CollisionMod
     const int ee = model.linkIndex(req.ee);
     if (ee < 0)
         throw InputError("--ee: unknown link '" + req.ee + "'");
-    const ik::WholeBodyIk wb(model);
+    const robots::WholeBodyIk wb(model);
     const Eigen::VectorXd home = model.homeConfiguration();
     const StandingStance st = standingStance(model, home);
     const Eigen::Vector3d hip = 0.5 * (wb.leg(0).hipPoint() + wb.leg(1).hipPoint());  // root frame

@@ -2,7 +2,7 @@
 // sect. III-C); shard merging; atomic writes. Decisions in builder.hpp.
 #include "format.hpp"
 
-#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/leg_ik.hpp>
 #include <throwkit/robots/balance.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
@@ -177,7 +177,7 @@ robots::Transform StanceFrame::pelvisAt(double pitch, double z) const
 
 StanceFrame stanceFrame(const robots::Model& model)
 {
-    const ik::WholeBodyIk wb(model);
+    const robots::WholeBodyIk wb(model);
     StanceFrame f;
     robots::Data d(model);
     const Eigen::VectorXd home = model.homeConfiguration();
@@ -199,7 +199,7 @@ struct SrmBuilder::State
     bool stance = false;
     std::uint32_t armJoints = 0;  ///< sampled model joints; then the legs (solved), then pitch and z
     std::vector<int> legQ;
-    ik::WholeBodyIk wbIk;
+    robots::WholeBodyIk wbIk;
     StanceFrame frame;
     std::vector<Eigen::Vector2d> polygon;  ///< support polygon of both soles (they never move)
     int eeLink = -1;
@@ -242,7 +242,7 @@ SrmBuilder::SrmBuilder(const robots::Model& model, BuildOptions options)
             throw InputError("srm build: stance height range must be finite, ordered and within +-0.3 m");
         if (!std::isfinite(so.comMargin))
             throw InputError("srm build: stance CoM margin must be finite");
-        S.wbIk = ik::WholeBodyIk(model);
+        S.wbIk = robots::WholeBodyIk(model);
         S.frame = stanceFrame(model);
         {
             const robots::Feet feet(model);
@@ -362,7 +362,7 @@ SrmBuilder::SrmBuilder(const robots::Model& model, BuildOptions options)
                              {"com_margin", o.stance.comMargin},
                              {"soles", {"left_sole", "right_sole"}},
                              {"pivot", "hip midpoint"},
-                             {"legs", "ik::WholeBodyIk (closed form + Newton), soles at the standing stance"},
+                             {"legs", "robots::WholeBodyIk (closed form + Newton), soles at the standing stance"},
                              {"balance", "static CoM in the support polygon of both soles"}};
     }
 }

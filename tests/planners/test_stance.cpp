@@ -41,7 +41,7 @@ TEST(Stance, StandingStanceIsCentredOnTheGround)
 TEST(Stance, SteppingStanceKeepsTheFeetAndFollowsTheCom)
 {
     const Model& m = hubo();
-    const ik::WholeBodyIk wb(m);
+    const robots::WholeBodyIk wb(m);
     StepOptions o;
     o.length = 0.10;
     const SteppingStance st = planSteppingStance(m, wb, m.homeConfiguration(), o);
@@ -90,7 +90,7 @@ TEST(Stance, SteppingMultibodyZmpStaysNearTheLipmReference)
     // multibody ZMP differs from the LIPM one by the legs' and the swing foot's own dynamics, and stays inside the
     // support polygon of the feet in contact.
     const Model& m = hubo();
-    const ik::WholeBodyIk wb(m);
+    const robots::WholeBodyIk wb(m);
     StepOptions o;
     const SteppingStance st = planSteppingStance(m, wb, m.homeConfiguration(), o);
     const size_t n = st.samples.size();
@@ -151,7 +151,7 @@ TEST(Stance, BaseMotionFromSamplesIsExactForUniformMotion)
 TEST(Stance, BadStepLengthIsAnInputError)
 {
     const Model& m = hubo();
-    const ik::WholeBodyIk wb(m);
+    const robots::WholeBodyIk wb(m);
     StepOptions o;
     o.length = -0.1;
     EXPECT_THROW(planSteppingStance(m, wb, m.homeConfiguration(), o), InputError);
@@ -163,7 +163,7 @@ TEST(Stance, LegTorquesUnderTheSplitBalanceTheEnergyOfAFeetFixedMotion)
     // (the feet do not move), so the joint power of all torques -- legs under the contact split -- integrated over the
     // motion equals the change of kinetic plus potential energy (energies from Jacobian velocities, no RNEA).
     const Model& m = hubo();
-    const ik::WholeBodyIk wb(m);
+    const robots::WholeBodyIk wb(m);
     const StandingStance st = standingStance(m, m.homeConfiguration());
     const int rsp = m.qIndex("RSP"), reb = m.qIndex("REB"), wst = m.qIndex("WST"), lsp = m.qIndex("LSP");
     Data d(m);

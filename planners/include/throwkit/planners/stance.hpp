@@ -3,7 +3,7 @@
 // whose whole-body CoM follows the walking module's CoM reference.
 #pragma once
 
-#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/leg_ik.hpp>
 #include <throwkit/robots/balance.hpp>
 #include <throwkit/robots/model.hpp>
 #include <throwkit/walking/footstep.hpp>
@@ -73,7 +73,7 @@ struct SteppingStance
 /// (upper body as in q, legs solved by WholeBodyIk) equals the CoM reference; pelvis orientation level.
 /// \param[in] q upper-body joint values (full dim nq; legs at their standing values).
 /// \throws InputError for bad options (naming them); InfeasibleError when a leg cannot reach.
-SteppingStance planSteppingStance(const robots::Model& model, const ik::WholeBodyIk& ik, const Eigen::VectorXd& q,
+SteppingStance planSteppingStance(const robots::Model& model, const robots::WholeBodyIk& ik, const Eigen::VectorXd& q,
                                   const StepOptions& options);
 
 /// Root motion (world frame) at every sample of a sampled pose sequence, by central differences (one-sided at the

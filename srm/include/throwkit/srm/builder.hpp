@@ -47,7 +47,7 @@ constexpr std::uint64_t kDefaultSamples = 1000000;
 /// Reserved group name of the stance-constrained whole-body map (not an SRDF group; srm/README.md "Whole-body
 /// stance maps"): the joints of StanceOptions::armGroup (default right_arm_waist), a torso lean (pelvis pitch
 /// about the line through the hip points) and a pelvis height offset are sampled; both legs are solved
-/// (ik::WholeBodyIk) so the soles stay on their poses of the standing stance (SRDF home, soles' midpoint at the
+/// (robots::WholeBodyIk) so the soles stay on their poses of the standing stance (SRDF home, soles' midpoint at the
 /// world origin, docs/interfaces.md); samples whose legs cannot reach, that collide (full body, ground following
 /// the soles) or whose static CoM projection leaves the support polygon of both feet are dropped. Positions and
 /// orientations are stored in the world (standing) frame, MapInfo::frame = "world". Stored columns, in order:
@@ -74,7 +74,7 @@ struct StanceFrame
     /// R = Ry(pitch), t = pelvis.act(hip) - R hip + z e_z (the hip midpoint stays put for z = 0).
     robots::Transform pelvisAt(double pitch, double z) const;
 };
-/// 	hrows InputError when the model has no left_sole/right_sole legs (ik::WholeBodyIk).
+/// 	hrows InputError when the model has no left_sole/right_sole legs (robots::WholeBodyIk).
 StanceFrame stanceFrame(const robots::Model& model);
 
 /// Everything that defines a map (all of it is in the cache key), plus how to compute it (threads, progress).

@@ -1,4 +1,4 @@
-// throwkit::ik -- inverse kinematics of 6-DOF legs (closed form + Newton polish) and whole-body configurations
+// throwkit::robots -- inverse kinematics of 6-DOF legs (closed form + Newton polish) and whole-body configurations
 // from a stance: the soles where the stance puts them, the pelvis (root) where its reference puts it.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include <array>
 #include <string>
 
-namespace throwkit::ik
+namespace throwkit::robots
 {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -123,4 +123,4 @@ private:
     std::array<LegIk, 2> legs_;
 };
 
-}  // namespace throwkit::ik
+}  // namespace throwkit::robots

@@ -1,4 +1,4 @@
-#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/leg_ik.hpp>
 
 #include <throwkit/robots/errors.hpp>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace throwkit::ik
+namespace throwkit::robots
 {
 namespace
 {
@@ -254,4 +254,4 @@ void WholeBodyIk::solve(const Transform& pelvis, const Transform& leftSole, cons
     legs_[1].solve(pelvis, rightSole, q, data, options);
 }
 
-}  // namespace throwkit::ik
+}  // namespace throwkit::robots

@@ -3,7 +3,7 @@
 // the feet still while the pelvis moves.
 #include "../robots/biped_urdf.hpp"
 
-#include <throwkit/ik/leg_ik.hpp>
+#include <throwkit/robots/leg_ik.hpp>
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/kinematics.hpp>
 #include <throwkit/robots/loader.hpp>
@@ -16,8 +16,8 @@
 
 using namespace throwkit;
 using namespace throwkit::robots;
-using throwkit::ik::LegIk;
-using throwkit::ik::WholeBodyIk;
+using throwkit::robots::LegIk;
+using throwkit::robots::WholeBodyIk;
 
 namespace
 {
@@ -83,7 +83,7 @@ TEST(LegIk, ClosedFormIsExactOnAnIdealLeg)
             const Transform pelvis = randomPelvis(rng);
             forwardKinematics(m, d, q, pelvis);
             const Transform target = d.linkPose[static_cast<size_t>(leg.soleLink())];
-            const ik::Vector6d sol = leg.closedForm(pelvis, target);
+            const robots::Vector6d sol = leg.closedForm(pelvis, target);
             for (size_t k = 0; k < 6; ++k)
                 EXPECT_NEAR(sol[static_cast<Eigen::Index>(k)], q[leg.qIndices()[k]], 1e-9) << sole << " joint " << k;
         }
@@ -118,14 +118,14 @@ TEST(LegIk, HuboRandomReachablePosesRoundTrip)
             ++kept;
             // The closed form ignores the Hubo's sub-millimetre offsets: a seed within ~2 mm.
             Eigen::VectorXd q = m.homeConfiguration();
-            const ik::Vector6d seed = leg.closedForm(pelvis, target);
+            const robots::Vector6d seed = leg.closedForm(pelvis, target);
             for (size_t k = 0; k < 6; ++k)
                 q[leg.qIndices()[k]] = seed[static_cast<Eigen::Index>(k)];
             forwardKinematics(m, d, q, pelvis);
             worstSeed = std::max(worstSeed, (d.linkPose[static_cast<size_t>(leg.soleLink())].translation -
                                              target.translation).norm());
             q = m.homeConfiguration();
-            const ik::LegIkResult r = leg.solve(pelvis, target, q, d);
+            const robots::LegIkResult r = leg.solve(pelvis, target, q, d);
             forwardKinematics(m, d, q, pelvis);
             const Transform& got = d.linkPose[static_cast<size_t>(leg.soleLink())];
             EXPECT_LE((got.translation - target.translation).norm(), 1e-9);
@@ -165,7 +165,7 @@ TEST(LegIk, NewtonAloneConvergesFromANearbySeed)
         forwardKinematics(m, d, qTrue, Transform());
         const Transform target = d.linkPose[static_cast<size_t>(leg.soleLink())];
         Eigen::VectorXd q = m.homeConfiguration();
-        const ik::LegIkResult r = leg.solveNumeric(Transform(), target, q, d);
+        const robots::LegIkResult r = leg.solveNumeric(Transform(), target, q, d);
         EXPECT_FALSE(r.analyticSeed);
         EXPECT_LE(r.positionError, 1e-9);
         for (int i : leg.qIndices())
