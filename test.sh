@@ -33,6 +33,11 @@ targets=()
 label_args=()
 if command -v ccache >/dev/null; then
   cmake_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Clones at different paths share the cache: ccache rewrites absolute paths under the checkout to relative
+  # ones before hashing (so __FILE__ and include paths match), and does not hash the build directory for -g
+  # builds (the debug info then names the directory of whichever clone compiled the object first).
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 fi
 if [[ $fuzz -eq 1 ]]; then
   build=build-fuzz

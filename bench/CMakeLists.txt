@@ -2,8 +2,7 @@
 function(throwkit_add_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark throwkit_warnings)
-  target_compile_definitions(${name} PRIVATE THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark throwkit_warnings throwkit_paths)
 endfunction()
 
 foreach(part kinematics walking collision srm planners)

@@ -1,4 +1,3 @@
 if(TARGET throwkit::srm)
   throwkit_add_benchmark(bench_srm SOURCES ${CMAKE_CURRENT_LIST_DIR}/bench_srm.cpp LIBS throwkit::srm)
-  target_compile_definitions(bench_srm PRIVATE THROWKIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endif()

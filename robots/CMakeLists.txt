@@ -19,9 +19,9 @@ if(THROWKIT_NATIVE)
   target_compile_options(robots PUBLIC -march=native)
 endif()
 target_include_directories(robots SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(robots PRIVATE
-  THROWKIT_SOURCE_DATA_DIR="${THROWKIT_SOURCE_DATA_DIR}"
-  THROWKIT_INSTALL_DATA_DIR="${THROWKIT_INSTALL_DATA_DIR}")
+# On the one file that uses them: per-checkout strings on every file would defeat ccache across clones.
+set_source_files_properties(src/loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "THROWKIT_SOURCE_DATA_DIR=\"${THROWKIT_SOURCE_DATA_DIR}\";THROWKIT_INSTALL_DATA_DIR=\"${THROWKIT_INSTALL_DATA_DIR}\"")
 install(TARGETS robots EXPORT throwkit-targets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -2,17 +2,12 @@
 # Labels: long (./test.sh --long), external (../shared models), install, walking, threaded (runs threads: the
 # TSan stage, ./test.sh --sanitize thread), fuzz (libFuzzer runs, only in a THROWKIT_FUZZ tree: ./test.sh --fuzz).
 include(GoogleTest)
-set(THROWKIT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout (third-party models)")
 
 # throwkit_add_test(NAME SOURCES... LIBS ... [LABELS ...] [PROPERTIES prop value ...])
 function(throwkit_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main throwkit_warnings)
-  target_compile_definitions(${name} PRIVATE
-    THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    THROWKIT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    THROWKIT_SHARED_DIR="${THROWKIT_SHARED_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main throwkit_warnings throwkit_paths)
   set(props ${T_PROPERTIES})
   if(T_LABELS)
     list(APPEND props LABELS "${T_LABELS}")

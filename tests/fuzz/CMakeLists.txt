@@ -48,7 +48,6 @@ foreach(entry ${fuzz_targets})
     set(exe fuzz_${t})
   endif()
   target_link_libraries(${exe} PRIVATE ${parts} throwkit_warnings)
-  target_compile_definitions(${exe} PRIVATE THROWKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # The malformed corpora through the CLI (ordinary and sanitizer builds).
