@@ -107,6 +107,17 @@ def urdf_cases():
     c["box_two_numbers"] = arm_replace('<link name="hand"/>', geo % '<box size="0.1 0.1"/>')
     c["cylinder_no_radius"] = arm_replace('<link name="hand"/>', geo % '<cylinder length="0.1"/>')
     c["sphere_negative"] = arm_replace('<link name="hand"/>', geo % '<sphere radius="-1"/>')
+    c["collision_no_geometry"] = arm_replace('<link name="hand"/>', '<link name="hand"><collision/></link>')
+    c["collision_geometry_empty"] = arm_replace('<link name="hand"/>', geo % "")
+    c["collision_capsule"] = arm_replace('<link name="hand"/>', geo % '<capsule radius="0.1" length="0.3"/>')
+    c["collision_two_shapes"] = arm_replace('<link name="hand"/>', geo % '<box size="1 1 1"/><sphere radius="1"/>')
+    c["mesh_empty_filename"] = arm_replace('<link name="hand"/>', geo % '<mesh filename=""/>')
+    c["inertial_no_mass"] = arm_replace('<mass value="2"/>', "")
+    c["inertia_missing_izz"] = arm_replace('iyz="0" izz="0.01"/></inertial>\n  </link>\n  <link name="fore">',
+                                           'iyz="0"/></inertial>\n  </link>\n  <link name="fore">')
+    c["inertia_negative_moment"] = arm_replace('ixx="0.01" ixy="0"', 'ixx="-0.01" ixy="0"')
+    c["inertia_not_psd"] = arm_replace('ixx="0.01" ixy="0"', 'ixx="0.01" ixy="0.05"')
+    c["inertia_triangle"] = arm_replace('iyz="0" izz="0.01"', 'iyz="0" izz="0.05"')
     c["unclosed_comment"] = ARM.replace("<!--", "<!-- never closed", 1).replace("-->", "", 1)
     c["unquoted_attribute"] = arm_replace('<link name="base"/>', "<link name=base/>")
     c["mismatched_tags"] = arm_replace('<link name="base"/>', '<link name="base"></joint>')
@@ -142,6 +153,14 @@ def srdf_cases():
     c["srdf_disable_unknown_link"] = h % '<disable_collisions link1="Body_RSP" link2="Body_GHOST" reason="Never"/>'
     c["srdf_disable_no_link2"] = h % '<disable_collisions link1="Body_RSP" reason="Never"/>'
     c["srdf_deep_nesting"] = h % ("<g>" * 2000 + "</g>" * 2000)
+    c["srdf_other_robot"] = h.replace("hubo_khr4", "hubo_plus") % '<group name="g"><joint name="RSP"/></group>'
+    c["srdf_no_robot_name"] = '<?xml version="1.0"?>\n<robot>\n<group name="g"><joint name="RSP"/></group>\n</robot>\n'
+    c["srdf_state_unknown_group"] = h % ('<group name="g"><joint name="RSP"/></group><group_state name="home" group="arms">'
+                                         '<joint name="RSP" value="0"/></group_state>')
+    c["srdf_state_no_group"] = h % ('<group name="g"><joint name="RSP"/></group><group_state name="home">'
+                                    '<joint name="RSP" value="0"/></group_state>')
+    c["srdf_state_unknown_group_defined_nowhere"] = h % ('<group_state name="home" group="whole_body">'
+                                                         '<joint name="RSP" value="0"/></group_state>')
     return c
 
 
@@ -168,7 +187,7 @@ def make_joints():
         "left_palm_joint=0", "LF1_medial=0.2", "ball_joint=1", "RSP=0.1,GHOST=1", "Body_RSP=0.1", "RSP=\t",
         "\u00e9=1", "RSP=\u0661", "RSP=1.2.3", "RSP=.", "RSP=+", "RSP=e5", "RSP=1e", "RSP=0.1 LSP=0.2",
         "RSP=0,LSP=0,RSP=0", "WST=0.1,WST=0.1", "NKY=0.1,GHOST=", "x" * 5000 + "=1", "RSP=" + "9" * 400,
-        "RSP='0.1'", "\"RSP\"=0.1", "RSP=0.1\nLSP=0.2",
+        "RSP='0.1'", "\"RSP\"=0.1", "RSP=0.1\nLSP=0.2", "RSP=0.1,", "RSP=0.1,LSP=0.2,", "RSP=0.1,,",
     ]
     for k, s in enumerate(strings):
         write("joints", "%02d.joints" % k, s)

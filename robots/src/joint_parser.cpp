@@ -34,8 +34,10 @@ void parseJointAssignments(const Model& model, const std::string& text, Eigen::V
     if (q.size() != model.nq)
         q = model.homeConfiguration();
     std::set<std::string> seen;
-    size_t start = 0;
-    while (start < text.size())
+    if (text.empty())
+        return;  // no values: the defaults
+    // Every comma separates two entries: "A=1," has an empty last entry, an error like "A=1,,B=2".
+    for (size_t start = 0; start <= text.size();)
     {
         size_t end = text.find(',', start);
         if (end == std::string::npos)

@@ -6,6 +6,7 @@
 #include <throwkit/robots/errors.hpp>
 #include <throwkit/robots/loader.hpp>
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
@@ -105,6 +106,82 @@ void parseNumbers(const XmlContext& ctx, const tinyxml2::XMLElement* e, const ch
                          std::to_string(n) + " numbers");
 }
 
+/// <inertial>: a <mass> >= 0 (0 is legal: fixed and dummy links) and, when given, an <inertia> with its six
+/// values that is physically possible: principal moments >= 0 that satisfy the triangle inequality
+/// (each <= the sum of the other two), up to a relative rounding tolerance. All-zero inertia is legal.
+void validateInertial(const XmlContext& ctx, const tinyxml2::XMLElement* inertial, const std::string& link)
+{
+    auto* mass = inertial->FirstChildElement("mass");
+    if (!mass)
+        throw InputError(ctx.where(inertial) + " of link '" + link + "' has no <mass>");
+    double m = 0;
+    parseNumbers(ctx, mass, "value", &m, 1, true);
+    if (m < 0)
+        throw InputError(ctx.where(mass) + " of link '" + link + "' is negative");
+    if (auto* o = inertial->FirstChildElement("origin"))
+    {
+        double v[3];
+        parseNumbers(ctx, o, "xyz", v, 3);
+        parseNumbers(ctx, o, "rpy", v, 3);
+    }
+    auto* in = inertial->FirstChildElement("inertia");
+    if (!in)
+        return;  // urdfdom takes a zero inertia
+    const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+    double v[6];
+    for (int k = 0; k < 6; ++k)
+        parseNumbers(ctx, in, names[k], &v[k], 1, true);
+    Eigen::Matrix3d I;
+    I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    const double tol = 1e-6 * (std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]));  // p ascending
+    for (int k : {0, 3, 5})
+        if (v[k] < -tol)
+            throw InputError(ctx.where(in) + " of link '" + link + "': " + names[k] + "=" + in->Attribute(names[k]) +
+                             " is negative (a moment of inertia is >= 0)");
+    auto moments = [&] {
+        std::ostringstream ss;
+        ss.precision(6);
+        ss << p[0] << ", " << p[1] << ", " << p[2];
+        return ss.str();
+    };
+    if (p[0] < -tol)
+        throw InputError(ctx.where(in) + " of link '" + link + "' is not positive semi-definite: its principal "
+                         "moments are " + moments() + " (the products of inertia are too large for the moments)");
+    if (p[0] + p[1] < p[2] - tol)
+        throw InputError(ctx.where(in) + " of link '" + link + "' violates the triangle inequality: its principal "
+                         "moments " + moments() + " have the largest above the sum of the other two (no rigid body "
+                         "has this inertia)");
+}
+
+/// A <collision> must hold a <geometry> with exactly one shape that throwkit can check: box, cylinder, sphere or
+/// mesh (with a file name). urdfdom silently drops the others, which would leave the link unchecked.
+void validateCollisionShape(const XmlContext& ctx, const tinyxml2::XMLElement* collision,
+                            const tinyxml2::XMLElement* geometry, const std::string& link)
+{
+    if (!geometry)
+        throw InputError(ctx.where(collision) + " of link '" + link + "' has no <geometry> (remove the <collision> "
+                         "if the link should not collide)");
+    int shapes = 0;
+    for (auto* s = geometry->FirstChildElement(); s; s = s->NextSiblingElement())
+    {
+        const std::string shape = s->Name();
+        if (shape != "box" && shape != "cylinder" && shape != "sphere" && shape != "mesh")
+            throw InputError(ctx.where(s) + " in the <collision> of link '" + link + "' is not a shape throwkit "
+                             "can check (box, cylinder, sphere or mesh)");
+        ++shapes;
+    }
+    if (shapes == 0)
+        throw InputError(ctx.where(geometry) + " in the <collision> of link '" + link + "' is empty (expected one "
+                         "of box, cylinder, sphere, mesh)");
+    if (shapes > 1)
+        throw InputError(ctx.where(geometry) + " in the <collision> of link '" + link + "' has " +
+                         std::to_string(shapes) + " shapes; a <geometry> holds one (use one <collision> per shape)");
+    if (auto* m = geometry->FirstChildElement("mesh"))
+        if (const char* f = m->Attribute("filename"); f && !*f)
+            throw InputError(ctx.where(m) + " of link '" + link + "' has an empty 'filename'");
+}
+
 /// Structural and numeric validation of a URDF document, before urdfdom sees it.
 void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
 {
@@ -123,27 +200,7 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
         if (!linkNames.insert(name).second)
             throw InputError(ctx.where(l) + " duplicate link name '" + std::string(name) + "'");
         if (auto* inertial = l->FirstChildElement("inertial"))
-        {
-            if (auto* mass = inertial->FirstChildElement("mass"))
-            {
-                double m = 0;
-                parseNumbers(ctx, mass, "value", &m, 1, true);
-                if (m < 0)
-                    throw InputError(ctx.where(mass) + " of link '" + name + "' is negative");
-            }
-            if (auto* o = inertial->FirstChildElement("origin"))
-            {
-                double v[3];
-                parseNumbers(ctx, o, "xyz", v, 3);
-                parseNumbers(ctx, o, "rpy", v, 3);
-            }
-            if (auto* in = inertial->FirstChildElement("inertia"))
-                for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
-                {
-                    double v = 0;
-                    parseNumbers(ctx, in, a, &v, 1);
-                }
-        }
+            validateInertial(ctx, inertial, name);
         for (const char* tag : {"collision", "visual"})
             for (auto* c = l->FirstChildElement(tag); c; c = c->NextSiblingElement(tag))
             {
@@ -154,6 +211,10 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
                     parseNumbers(ctx, o, "rpy", v, 3);
                 }
                 auto* g = c->FirstChildElement("geometry");
+                // A link without <collision> never collides; a <collision> must say with what. Visuals are not
+                // used by throwkit: one without a usable shape is skipped (its numbers are still checked).
+                if (std::string(tag) == "collision")
+                    validateCollisionShape(ctx, c, g, name);
                 if (!g)
                     continue;
                 if (auto* b = g->FirstChildElement("box"))
@@ -406,6 +467,13 @@ void parseSrdf(Model& model, const std::string& srdfXml, const std::string& labe
     const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
     if (!robot)
         throw InputError(label + ": no <robot> root element");
+    const char* robotName = robot->Attribute("name");
+    if (!robotName)
+        throw InputError(ctx.where(robot) + " has no 'name' attribute (it must name the URDF's robot, '" +
+                         model.name + "')");
+    if (model.name != robotName)
+        throw InputError(ctx.where(robot) + " names robot '" + std::string(robotName) + "', but the URDF is robot '" +
+                         model.name + "' (the SRDF was written for another model)");
 
     // Groups may refer to groups defined later: collect elements first.
     std::map<std::string, const tinyxml2::XMLElement*> groupElements;
@@ -510,6 +578,12 @@ void parseSrdf(Model& model, const std::string& srdfXml, const std::string& labe
         const char* name = s->Attribute("name");
         if (!name || !*name)
             throw InputError(ctx.where(s) + " has no 'name' attribute");
+        const char* group = s->Attribute("group");
+        if (!group || !*group)
+            throw InputError(ctx.where(s) + " group_state '" + std::string(name) + "' has no 'group' attribute");
+        if (!groupElements.count(group))
+            throw InputError(ctx.where(s) + " group_state '" + std::string(name) + "' names group '" + group +
+                             "', which is not defined in the SRDF");
         auto it = model.namedStates.find(name);
         if (it == model.namedStates.end())
             it = model.namedStates.emplace(name, model.neutralConfiguration()).first;

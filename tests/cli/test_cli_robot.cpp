@@ -123,6 +123,120 @@ TEST(CliRobot, BadInputExitsTwoWithAMessage)
     }
 }
 
+// Models urdfdom accepts but a planner must not: unusable collision geometry, impossible inertia, an SRDF written
+// for another robot or naming undefined groups, a trailing comma in --joints. Each: exit 2, the file (or flag),
+// the element and why.
+TEST(CliRobot, LoaderRefusesUnusableModels)
+{
+    const std::string urdf = writeModel("two_link.urdf", kTwoLink);
+    auto withHand = [](const std::string& handBody) {
+        std::string xml = kTwoLink;
+        const std::string hand = "<link name=\"hand\"/>";
+        return xml.replace(xml.find(hand), hand.size(), "<link name=\"hand\">" + handBody + "</link>");
+    };
+    auto inertia = [](const std::string& mass, const std::string& moments) {
+        return "<inertial><mass value=\"" + mass + "\"/><inertia " + moments + "/></inertial>";
+    };
+    const std::string group = "<group name=\"arm\"><joint name=\"shoulder\"/><joint name=\"elbow\"/></group>";
+    auto srdf = [](const std::string& name, const std::string& body) {
+        return "<robot name=\"" + name + "\">" + body + "</robot>";
+    };
+    struct Case
+    {
+        std::string file, xml;  ///< a URDF (*.urdf) or an SRDF for the two-link arm (*.srdf)
+        std::vector<std::string> needles;
+    };
+    const std::vector<Case> cases = {
+        // (a) collision geometry that cannot be checked
+        {"collision_empty.urdf", withHand("<collision/>"), {":4: <collision>", "link 'hand'", "has no <geometry>"}},
+        {"collision_geometry_empty.urdf", withHand("<collision><geometry/></collision>"),
+         {"<geometry>", "link 'hand'", "is empty"}},
+        {"collision_capsule.urdf", withHand("<collision><geometry><capsule radius=\"0.1\" length=\"1\"/></geometry></collision>"),
+         {"<capsule>", "link 'hand'", "not a shape throwkit can check"}},
+        {"collision_two_shapes.urdf",
+         withHand("<collision><geometry><box size=\"1 1 1\"/><sphere radius=\"1\"/></geometry></collision>"),
+         {"<geometry>", "link 'hand'", "has 2 shapes"}},
+        {"collision_mesh_empty_name.urdf", withHand("<collision><geometry><mesh filename=\"\"/></geometry></collision>"),
+         {"<mesh>", "link 'hand'", "empty 'filename'"}},
+        // (b) inertia no rigid body has
+        {"mass_negative.urdf", withHand(inertia("-1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"")),
+         {"<mass>", "link 'hand'", "is negative"}},
+        {"inertial_no_mass.urdf", withHand("<inertial><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>"),
+         {"<inertial>", "link 'hand'", "has no <mass>"}},
+        {"inertia_missing_izz.urdf", withHand(inertia("1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\"")),
+         {"<inertia>", "missing the attribute 'izz'"}},
+        {"inertia_negative_moment.urdf", withHand(inertia("1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"-0.5\" iyz=\"0\" izz=\"1\"")),
+         {"<inertia>", "link 'hand'", "iyy=-0.5 is negative"}},
+        {"inertia_not_psd.urdf", withHand(inertia("1", "ixx=\"1\" ixy=\"2\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"")),
+         {"<inertia>", "link 'hand'", "not positive semi-definite", "-1, 1, 3"}},
+        {"inertia_triangle.urdf", withHand(inertia("1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"3\"")),
+         {"<inertia>", "link 'hand'", "violates the triangle inequality", "1, 1, 3"}},
+        // (c) an SRDF for another robot, or with no robot name
+        {"other_robot.srdf", srdf("ur5", group), {"<robot>", "names robot 'ur5'", "the URDF is robot 'two_link'"}},
+        {"no_robot_name.srdf", "<robot>" + group + "</robot>", {"<robot>", "has no 'name'", "'two_link'"}},
+        // (d) references to undefined groups, links, joints
+        {"state_unknown_group.srdf",
+         srdf("two_link", group + "<group_state name=\"up\" group=\"legs\"><joint name=\"elbow\" value=\"0\"/></group_state>"),
+         {"<group_state>", "group_state 'up' names group 'legs'", "not defined"}},
+        {"state_no_group.srdf", srdf("two_link", group + "<group_state name=\"up\"><joint name=\"elbow\" value=\"0\"/></group_state>"),
+         {"<group_state>", "'up' has no 'group'"}},
+        {"state_unknown_joint.srdf",
+         srdf("two_link", group + "<group_state name=\"up\" group=\"arm\"><joint name=\"knee\" value=\"0\"/></group_state>"),
+         {"<joint>", "names joint 'knee'", "not an actuated joint"}},
+        {"subgroup_unknown.srdf", srdf("two_link", "<group name=\"both\"><group name=\"arms\"/></group>"),
+         {"<group>", "names group 'arms'", "does not exist"}},
+        {"disable_unknown_link.srdf", srdf("two_link", "<disable_collisions link1=\"base\" link2=\"claw\" reason=\"Never\"/>"),
+         {"<disable_collisions>", "names link 'claw'", "not in the URDF"}},
+        {"group_unknown_joint.srdf", srdf("two_link", "<group name=\"g\"><joint name=\"knee\"/></group>"),
+         {"<joint>", "in group 'g' names joint 'knee'"}},
+    };
+    for (const auto& c : cases)
+    {
+        const std::string path = writeModel(c.file, c.xml);
+        const bool isSrdf = c.file.size() > 5 && c.file.substr(c.file.size() - 5) == ".srdf";
+        const std::string args = isSrdf ? "robot info --robot " + urdf + " --srdf " + path
+                                        : "robot info --no-srdf --robot " + path;
+        const auto r = runCli(args);
+        EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+        EXPECT_FALSE(r.crashed) << args;
+        EXPECT_TRUE(r.out.empty()) << args;
+        EXPECT_NE(r.err.find("error: " + path + ":"), std::string::npos) << args << "\nstderr: " << r.err;
+        for (const auto& n : c.needles)
+            EXPECT_NE(r.err.find(n), std::string::npos) << args << "\nmissing '" << n << "' in: " << r.err;
+    }
+
+    // (e) --joints: every comma separates two entries
+    for (const char* joints : {"shoulder=0.1,", "shoulder=0.1,elbow=0.2,", ","})
+    {
+        const auto r = runCli("fk --robot " + urdf + " --link hand --joints " + std::string(joints));
+        EXPECT_EQ(r.exitCode, 2) << joints << "\n" << r.err;
+        EXPECT_NE(r.err.find("error: --joints: empty entry in \"" + std::string(joints) + "\""), std::string::npos)
+            << joints << "\n" << r.err;
+    }
+}
+
+// What is legal stays legal: a link without <collision>, zero mass and inertia (fixed and dummy links), a thin rod
+// (principal moments 0, I, I: the triangle inequality with equality), a visual with a shape throwkit does not
+// know (visuals are not used), an empty --joints.
+TEST(CliRobot, LoaderKeepsLegalQuirks)
+{
+    std::string xml = kTwoLink;
+    const std::string hand = "<link name=\"hand\"/>";
+    xml.replace(xml.find(hand), hand.size(),
+                "<link name=\"hand\"><inertial><mass value=\"0\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" "
+                "iyz=\"0\" izz=\"0\"/></inertial><visual><geometry><capsule radius=\"0.1\" length=\"1\"/></geometry>"
+                "</visual></link><link name=\"rod\"><inertial><mass value=\"1\"/><inertia ixx=\"0\" ixy=\"0\" "
+                "ixz=\"0\" iyy=\"0.0833333\" iyz=\"0\" izz=\"0.0833333\"/></inertial><collision><geometry>"
+                "<cylinder radius=\"0.01\" length=\"1\"/></geometry></collision></link>"
+                "<joint name=\"rod_joint\" type=\"fixed\"><parent link=\"hand\"/><child link=\"rod\"/></joint>");
+    const std::string urdf = writeModel("legal_quirks.urdf", xml);
+    auto r = runCli("robot info --json --no-srdf --robot " + urdf);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.out)["mass"].get<double>(), 4.0);
+    r = runCli("fk --robot " + urdf + " --no-srdf --link rod --joints \"\"");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 TEST(CliRobot, HelpExitsZero)
 {
     for (const char* cmd : {"--help", "robot info --help", "fk --help", "jacobian --help"})

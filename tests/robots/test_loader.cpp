@@ -147,17 +147,21 @@ TEST(Loader, BadSrdfIsRefusedWithTheElementNamed)
     expectInputError(kArm, "names link 'ghost'",
                      "<robot name=\"arm\"><disable_collisions link1=\"a\" link2=\"ghost\" reason=\"Never\"/></robot>");
     expectInputError(kArm, "outside its limits",
-                     "<robot name=\"arm\"><group_state name=\"home\" group=\"g\"><joint name=\"j1\" value=\"5\"/>"
-                     "</group_state></robot>");
+                     "<robot name=\"arm\"><group name=\"g\"><joint name=\"j1\"/></group><group_state name=\"home\" "
+                     "group=\"g\"><joint name=\"j1\" value=\"5\"/></group_state></robot>");
     expectInputError(kArm, "not an actuated joint",
-                     "<robot name=\"arm\"><group_state name=\"home\" group=\"g\"><joint name=\"j3\" value=\"0\"/>"
-                     "</group_state></robot>");
+                     "<robot name=\"arm\"><group name=\"g\"><joint name=\"j1\"/></group><group_state name=\"home\" "
+                     "group=\"g\"><joint name=\"j3\" value=\"0\"/></group_state></robot>");
     expectInputError(kArm, "names group 'missing'",
                      "<robot name=\"arm\"><group name=\"g\"><group name=\"missing\"/></group></robot>");
     expectInputError(kArm, "contains itself", "<robot name=\"arm\"><group name=\"g\"><group name=\"g\"/></group></robot>");
     expectInputError(kArm, "is not an ancestor",
                      "<robot name=\"arm\"><group name=\"g\"><chain base_link=\"tip\" tip_link=\"a\"/></group></robot>");
     expectInputError(kArm, "malformed XML", "<robot name=\"arm\"><group name=\"g\"></robot>");
+    expectInputError(kArm, "names group 'g', which is not defined",
+                     "<robot name=\"arm\"><group_state name=\"home\" group=\"g\"><joint name=\"j1\" value=\"0\"/>"
+                     "</group_state></robot>");
+    expectInputError(kArm, "names robot 'ARM', but the URDF is robot 'arm'", "<robot name=\"ARM\"/>");
 }
 
 TEST(Loader, JointAssignments)
