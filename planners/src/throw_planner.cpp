@@ -238,19 +238,20 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
     for (size_t k = 0; k < groupQ.size(); ++k)
         vmaxGroup[static_cast<Eigen::Index>(k)] = model.velocityLimits[groupQ[k]];
     const robots::JointSubset subset(model, groupQ);
+    ik::CapacityAscent ascent(model, subset, ee);
     Eigen::MatrixXd Jfull(6, static_cast<Eigen::Index>(groupQ.size()));
     double bestCapacity = 0;  // fastest map pose drawn, along its own release direction [m/s]
     Eigen::VectorXd q = home, anchorQ = home;
     double ascentMs = 0;
     std::vector<Eigen::VectorXd> qs;
-    std::vector<double> tLine;
+    std::vector<double> tLine, tq;
+    std::unique_ptr<ReleaseProfile> profile;  // kept across draws: in speed mode every draw has the same one
     for (plan.draws = 1; plan.draws <= req.maxDraws && !accepted; ++plan.draws)
     {
         const std::uint32_t idx = map.randomPose(rng);
         const Eigen::Vector3d P = map.position(idx);  // root frame
         double speed = 0;
         Eigen::Vector3d u;
-        std::unique_ptr<ReleaseProfile> profile;
         Eigen::Vector3d pr;  // release point, root frame
         if (req.anchor == LineAnchor::Release)
         {
@@ -276,7 +277,8 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
                 bestCapacity = std::max(bestCapacity, cap);
                 continue;
             }
-            profile = std::make_unique<ReleaseProfile>(speed, req.profile);
+            if (!profile || profile->speed() != speed)
+                profile = std::make_unique<ReleaseProfile>(speed, req.profile);
         }
         else
         {
@@ -346,8 +348,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             // redundant arm's postures per cell; the fastest is rarely among them). After the cheap eq. 6 test,
             // which depends on the release point only.
             const auto tAscent = Clock::now();
-            ik::CapacityAscentOptions ao = req.anchorAscent;
-            const double cap = req.velocityMargin * ik::ascendSpeedCapacity(model, kinChain, subset, ee, u, q, ao);
+            const double cap = req.velocityMargin * ascent.ascend(kinChain, u, q, req.anchorAscent);
             ascentMs += msSince(tAscent);
             bestCapacity = std::max(bestCapacity, cap);
             if (cap < req.capacityFactor * speed)
@@ -371,7 +372,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             for (size_t k = 0; k < groupQ.size(); ++k)
                 q[groupQ[k]] = static_cast<double>(stored[k]);
         }
-        qs.assign(line.size(), Eigen::VectorXd());
+        qs.resize(line.size(), home);  // sized once: tracking writes every entry it reads
         double maxErr = 0, maxHoldErr = 0;
         bool tracked = true, free = true;
         const double holdA = profile->holdStart() - 1e-9, holdB = profile->holdEnd() + 1e-9;
@@ -429,7 +430,7 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             continue;
         }
         // Velocity, torque and balance along the tracked line (the exported checks recompute them all).
-        std::vector<double> tq(qs.size());
+        tq.resize(qs.size());
         for (size_t i = 0; i < qs.size(); ++i)
             tq[i] = static_cast<double>(i) * dt;
         const PlanChecks lc = computeChecks(model, cm, tq, qs, plan.base, ee, req.carryBall ? req.ball.mass : 0.0, ir);
@@ -508,6 +509,47 @@ ThrowPlan planThrow(const robots::Model& model, const collision::CollisionModel&
             why << "; the fastest map pose moves the ball at " << fmt(top, 2) << " m/s in that direction with"
                 << " every joint at its speed limit (" << fmt(req.velocityMargin * top, 2) << " m/s at the "
                 << fmt(req.velocityMargin, 2) << " margin)";
+            // The fast postures are stretched ones at the edge of the workspace, where the whole line does not
+            // fit. What bounds this request is the fastest posture among the draws whose line does fit (eq. 6):
+            // replay the same draws (same stream), keep those, and raise the best few as the planner would.
+            srm::CounterRng replay(req.seed, 0x7401);
+            const ReleaseProfile fullProfile(req.speed, req.profile);
+            std::vector<std::pair<double, std::uint32_t>> fitting;
+            for (int k = 0; k < req.maxDraws; ++k)
+            {
+                const std::uint32_t idx = map.randomPose(replay);
+                const Eigen::Vector3d P = map.position(idx);
+                bool inMap = true;
+                for (double t = 0; inMap && t <= fullProfile.duration() + 1e-12; t += dt)
+                    inMap = map.withinDistance(P + fullProfile.at(t).position * u, d);
+                if (!inMap)
+                    continue;
+                const float* stored = map.jointValues(idx);
+                for (size_t c = 0; c < groupQ.size(); ++c)
+                    q[groupQ[c]] = static_cast<double>(stored[c]);
+                robots::forwardKinematics(model, kinChain, q);
+                robots::computeJacobian(model, kinChain, ee, subset, Jfull);
+                fitting.emplace_back(ik::speedCapacity(Jfull.topRows<3>(), vmaxGroup, u), idx);
+            }
+            std::sort(fitting.begin(), fitting.end(), std::greater<>());
+            fitting.erase(std::unique(fitting.begin(), fitting.end()), fitting.end());
+            if (fitting.empty())
+                why << "; no drawn release pose has its whole line within the map";
+            else
+            {
+                double raised = 0;
+                for (size_t k = 0; k < std::min<size_t>(8, fitting.size()); ++k)
+                {
+                    const float* stored = map.jointValues(fitting[k].second);
+                    for (size_t c = 0; c < groupQ.size(); ++c)
+                        q[groupQ[c]] = static_cast<double>(stored[c]);
+                    raised = std::max(raised, ascent.ascend(kinChain, u, q, req.anchorAscent));
+                }
+                why << "; of the " << fitting.size() << " drawn release poses whose line stays in the map, the"
+                    << " fastest moves the ball at " << fmt(req.velocityMargin * fitting.front().first, 2)
+                    << " m/s at that margin, " << fmt(req.velocityMargin * raised, 2)
+                    << " m/s after the posture ascent";
+            }
         }
         else if (bestCapacity > 0)
             why << "; the fastest release pose drawn reaches " << fmt(bestCapacity, 2) << " m/s along its direction";
