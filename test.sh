@@ -51,6 +51,8 @@ elif [[ -n "$sanitize" ]]; then
   cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHROWKIT_SANITIZE="$sanitize" -DBUILD_BENCHMARK=OFF "${cmake_args[@]:1}")
   # Sanitizer reports end the test with a non-zero status and a stack trace.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1}"
+  # Third-party leaks only (FCL on a libccd exception path): see the file for why.
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
   if [[ "$sanitize" == thread ]]; then
