@@ -29,7 +29,9 @@ PositionTracker::PositionTracker(const robots::Model& model, const std::vector<i
     if (options_.jointWeights.size() != n || (options_.jointWeights.array() <= 0).any())
         throw InputError("ik: joint weights must be positive, one per group joint");
     WJt_.resize(n, rows);
-    llt_ = Eigen::LLT<Eigen::MatrixXd>(rows);
+    // Preallocate by factorising the identity: assigning a sized LLT(rows) would copy its uninitialised
+    // ComputationInfo (Eigen 3.4 leaves it unset until compute), which UBSan reports as an invalid enum load.
+    llt_.compute(Eigen::MatrixXd::Identity(rows, rows));
     lo_.resize(n);
     hi_.resize(n);
     step_.resize(n);
