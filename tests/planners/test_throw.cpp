@@ -173,19 +173,28 @@ static double numberAfter(const std::string& what, const std::string& key, size_
     return at == std::string::npos ? std::nan("") : std::stod(what.substr(at + key.size()));
 }
 
+// The reason planThrow gives for refusing `r` (empty, and a test failure, when it plans).
+static std::string refusal(const World& w, const planners::ThrowRequest& r, const std::string& why)
+{
+    try
+    {
+        planners::planThrow(w.model, w.cm, w.map, r);
+        ADD_FAILURE() << why;
+        return "";
+    }
+    catch (const InfeasibleError& e)
+    {
+        return e.what();
+    }
+}
+
 TEST(ThrowPlan, InfeasibleAndBadRequests)
 {
     const World& w = world();
     planners::ThrowRequest fast = request(12.0, 1);
     fast.maxDraws = 300;
-    try
     {
-        planners::planThrow(w.model, w.cm, w.map, fast);
-        FAIL() << "12 m/s should be beyond the arm";
-    }
-    catch (const InfeasibleError& e)
-    {
-        const std::string what = e.what();
+        const std::string what = refusal(w, fast, "12 m/s should be beyond the arm");
         EXPECT_NE(what.find("no throw found"), std::string::npos) << what;
         // The best found: the map's fastest pose along the direction, below the request.
         const double top = numberAfter(what, "the fastest map pose moves the ball at ");
@@ -201,14 +210,8 @@ TEST(ThrowPlan, InfeasibleAndBadRequests)
     // and which cannot beat the map-wide figure.
     planners::ThrowRequest four = request(4.0, 1);
     four.maxDraws = 300;
-    try
     {
-        planners::planThrow(w.model, w.cm, w.map, four);
-        FAIL() << "4 m/s at 45 deg should not fit the arm and waist within their speed limits";
-    }
-    catch (const InfeasibleError& e)
-    {
-        const std::string what = e.what();
+        const std::string what = refusal(w, four, "4 m/s at 45 deg should not fit the arm and waist within their limits");
         const std::string key = "drawn release poses whose line stays in the map, the fastest moves the ball at ";
         const double stored = numberAfter(what, key);
         const double raised = numberAfter(what, " m/s at that margin, ", what.find(key));
