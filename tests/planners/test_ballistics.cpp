@@ -119,8 +119,10 @@ TEST(Ballistics, FlightPathStartsAtTheReleaseAndEndsAtTheLanding)
             EXPECT_GT(path[i][0], path[i - 1][0]);
         // Vacuum: every point on the parabola.
         if (!drag)
+        {
             for (const auto& q : path)
                 EXPECT_NEAR(q[3], p0.z() + v0.z() * q[0] - 0.5 * ball.gravity * q[0] * q[0], 1e-9);
+        }
         // Without a path the flight is the same.
         const Flight g = fly(p0, v0, 0.0, ball);
         EXPECT_EQ(g.landing, f.landing);

@@ -106,10 +106,14 @@ TEST(ThrowPlan, SetupAndReturnAreCollisionFreeAtAFinerResolution)
     };
     // The planner checks motions every 0.01 rad; recheck every 0.002 rad between consecutive samples.
     for (int i = 1; i < static_cast<int>(p.q.size()); ++i)
+    {
         if (i <= p.throwStart || i > p.throwEnd)
+        {
             EXPECT_TRUE(planners::motionValid(w.model, w.cm, group, home, groupOf(p.q[static_cast<size_t>(i - 1)]),
                                               groupOf(p.q[static_cast<size_t>(i)]), 0.002))
                 << "sample " << i;
+        }
+    }
 }
 
 TEST(ThrowPlan, SameSeedSamePlanOtherSeedOtherPlan)
