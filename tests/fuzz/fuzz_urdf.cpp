@@ -10,8 +10,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    const char* text = reinterpret_cast<const char*>(data);
-    const void* nul = std::memchr(text, '\0', size);
+    // An empty input may come as a null pointer: memchr on it is undefined even for size 0.
+    const char* text = size > 0 ? reinterpret_cast<const char*>(data) : "";
+    const void* nul = size > 0 ? std::memchr(text, '\0', size) : nullptr;
     const std::size_t urdfSize = nul ? static_cast<std::size_t>(static_cast<const char*>(nul) - text) : size;
     const std::string urdf(text, urdfSize);
     const std::string srdf = nul ? std::string(text + urdfSize + 1, size - urdfSize - 1) : std::string();
