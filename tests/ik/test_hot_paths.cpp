@@ -69,6 +69,20 @@ const Hubo& hubo()
 }
 }  // namespace
 
+// The bytes of a one-thread map of `group`, and the allocations its sampling made.
+static std::vector<unsigned char> buildCounted(const std::string& group, std::uint64_t samples, long& count)
+{
+    srm::BuildOptions o;
+    o.group = group;
+    o.ee = "ball";
+    o.samples = samples;
+    o.threads = 1;
+    srm::SrmBuilder builder(hubo().model, o);
+    std::vector<unsigned char> bytes;
+    count = allocationsOf([&] { bytes = builder.buildBytes(); });
+    return bytes;
+}
+
 TEST(HotPaths, CountingWorks)
 {
     // The counter itself: a vector that grows must be seen.
@@ -165,8 +179,7 @@ TEST(HotPaths, IkStepsAndSpeedCapacityDoNotAllocate)
             capacity = ik::speedCapacity(J.topRows<3>(), vmax, u, qdot);
             ik::speedCapacityGradient(J, vmax, u, rootFirst, qdot, grad);
         }
-        Eigen::VectorXd& qa = q;
-        capacity = ascent.ascend(data, u, qa);
+        capacity = ascent.ascend(data, u, q);
     });
     EXPECT_EQ(n, 0);
     EXPECT_GT(capacity, 0.0);
@@ -174,21 +187,9 @@ TEST(HotPaths, IkStepsAndSpeedCapacityDoNotAllocate)
 
 TEST(HotPaths, MapQueriesDoNotAllocateAndSamplingAllocationsDoNotGrowWithSamples)
 {
-    const Hubo& h = hubo();
-    auto build = [&](std::uint64_t samples, long& count) {
-        srm::BuildOptions o;
-        o.group = "right_arm";
-        o.ee = "ball";
-        o.samples = samples;
-        o.threads = 1;
-        srm::SrmBuilder builder(h.model, o);
-        std::vector<unsigned char> bytes;
-        count = allocationsOf([&] { bytes = builder.buildBytes(); });
-        return srm::SparseReachableMap::fromBytes(std::move(bytes));
-    };
     long small = 0, large = 0;
-    build(20000, small);
-    const srm::SparseReachableMap map = build(80000, large);
+    buildCounted("right_arm", 20000, small);
+    const srm::SparseReachableMap map = srm::SparseReachableMap::fromBytes(buildCounted("right_arm", 80000, large));
     // 60,000 more samples: a per-sample allocation would add 60,000; growth by doubling adds a handful.
     EXPECT_LT(large - small, 200) << small << " vs " << large;
     srm::CounterRng rng(1, 2);
@@ -207,20 +208,9 @@ TEST(HotPaths, MapQueriesDoNotAllocateAndSamplingAllocationsDoNotGrowWithSamples
 TEST(HotPaths, StanceMapSamplingAllocationsDoNotGrowWithSamples)
 {
     // srm::kStanceGroup: per sample both legs solved, full FK with the root pose, collision and CoM (issue 7).
-    const Hubo& h = hubo();
-    auto build = [&](std::uint64_t samples, long& count) {
-        srm::BuildOptions o;
-        o.group = srm::kStanceGroup;
-        o.ee = "ball";
-        o.samples = samples;
-        o.threads = 1;
-        srm::SrmBuilder builder(h.model, o);
-        srm::BuildStats stats;
-        count = allocationsOf([&] { builder.buildBytes(&stats); });
-        return stats.kept;
-    };
     long small = 0, large = 0;
-    const std::uint64_t keptSmall = build(10000, small), keptLarge = build(40000, large);
+    const auto keptSmall = srm::SparseReachableMap::fromBytes(buildCounted(srm::kStanceGroup, 10000, small)).numPoses();
+    const auto keptLarge = srm::SparseReachableMap::fromBytes(buildCounted(srm::kStanceGroup, 40000, large)).numPoses();
     EXPECT_GT(keptLarge, keptSmall);
     // 30,000 more samples: a per-sample allocation would add 30,000; growth by doubling adds a handful.
     EXPECT_LT(large - small, 200) << small << " vs " << large;
