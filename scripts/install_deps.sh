@@ -3,7 +3,7 @@
 # Otherwise: print the apt-get line to run.
 set -euo pipefail
 PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libompl-dev libfcl-dev libccd-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev
   libassimp-dev python3-matplotlib python3-numpy
