@@ -56,7 +56,7 @@ elif [[ -n "$sanitize" ]]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
   if [[ "$sanitize" == thread ]]; then
-    targets=(throwkit_cli test_srm_map test_cli_srm test_srm_faults test_collision)
+    targets=(throwkit_cli test_srm_map test_cli_srm test_srm_faults test_collision test_stance_map)
     label_args=(-L threaded)
   fi
 fi

@@ -10,7 +10,7 @@ if(THROWKIT_HAVE_THROW_PLANNER)
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   throwkit_add_test(test_whole_body SOURCES test_whole_body.cpp LIBS throwkit::planners
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
-  throwkit_add_test(test_stance_map SOURCES test_stance_map.cpp LIBS throwkit::planners
+  throwkit_add_test(test_stance_map SOURCES test_stance_map.cpp LIBS throwkit::planners LABELS threaded
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
   throwkit_add_test(test_throw_cli SOURCES test_throw_cli.cpp LIBS nlohmann_json::nlohmann_json
     PROPERTIES FIXTURES_REQUIRED srm_test_map)
