@@ -249,16 +249,34 @@ void registerThrowCommands(CLI::App& app)
             cacheHit = report.cacheHit;
         }
         planners::WholeBodyPlan wbPlan;
-        if (wholeBody)
+        planners::ThrowPlan p;
+        try
         {
-            planners::WholeBodyOptions wo = a.wb;
-            wo.step = a.step;
-            wo.stepReleaseSearch = !a.noReleaseSearch;
-            wo.requireChecks = !a.keepFailed;
-            wbPlan = stanceGroup ? planners::planStanceThrow(model, cm, map, req, wo)
-                                 : planners::planWholeBodyThrow(model, cm, map, req, wo);
+            if (wholeBody)
+            {
+                planners::WholeBodyOptions wo = a.wb;
+                wo.step = a.step;
+                wo.stepReleaseSearch = !a.noReleaseSearch;
+                wo.requireChecks = !a.keepFailed;
+                wbPlan = stanceGroup ? planners::planStanceThrow(model, cm, map, req, wo)
+                                     : planners::planWholeBodyThrow(model, cm, map, req, wo);
+                p = wbPlan.plan;
+            }
+            else
+                p = planners::planThrow(model, cm, map, req);
         }
-        const planners::ThrowPlan p = wholeBody ? wbPlan.plan : planners::planThrow(model, cm, map, req);
+        catch (const InfeasibleError& e)
+        {
+            // A map pose's speed capacity is an instantaneous bound far above what a whole line can hold; point
+            // at the command that answers "how fast then?" with every check applied.
+            if (req.hasTarget)
+                throw;
+            char hint[160];
+            std::snprintf(hint, sizeof hint,
+                          "; `throwkit throw max-speed --elevation-deg %g` finds the highest speed with every check true",
+                          a.elevationDeg);
+            throw InfeasibleError(e.what() + std::string(hint));
+        }
         nlohmann::json out = planJson(model, p, a, req, srmPath, cacheHit);
         if (wholeBody)
         {

@@ -80,6 +80,9 @@ TEST(ThrowCli, BadInputExitsTwoInfeasibleExitsOne)
         {"throw max-speed", "--elevation-deg", 2},
         {"throw plan --target -5,0,0.8 --cache-dir " + kCache, "behind", 1},
         {"throw plan --speed 12 --max-draws 200 --cache-dir " + kCache, "no throw found", 1},
+        // A speed beyond reach points at the search for the reachable one, at the requested elevation.
+        {"throw plan --speed 12 --elevation-deg 30 --max-draws 200 --cache-dir " + kCache,
+         "`throwkit throw max-speed --elevation-deg 30` finds the highest speed", 1},
     };
     for (const auto& c : cases)
     {
