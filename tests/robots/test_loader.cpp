@@ -139,6 +139,21 @@ TEST(Loader, BadUrdfIsRefusedWithTheElementNamed)
                      "cycle");
     // Line numbers are reported.
     expectInputError(replace(kArm, "lower=\"-1\" upper=\"2\"", "lower=\"3\" upper=\"2\""), "test.urdf:8:");
+    expectInputError(replace(kArm, "<child link=\"tip\"/>", "<child link=\"tip\"/><child link=\"base\"/>"),
+                     "joint 'j4' has more than one <child>");
+}
+
+TEST(Loader, ATreeUrdfdomReadsDifferentlyIsRefused)
+{
+    // Found by fuzz_urdf (corpus/urdf/regression-utf8-lead-byte-cycle). With an XML declaration, TinyXML 1 (inside
+    // urdfdom) reads the file as UTF-8 and takes the lead byte 0xCA and the '<' after it as one character, so it
+    // reads the comment's inside as a tag and sees j4's child as 'base': a cycle base..c..base beside a lone root
+    // 'tip', whose links urdfdom leaked. tinyxml2 sees a comment and a valid tree, so only the check of urdfdom's
+    // own tree catches it.
+    const std::string hidden =
+        replace(kArm, "<child link=\"tip\"/>", "\xCA<!--<child link=\"base\"/>--><child link=\"tip\"/>");
+    expectInputError("<?xml version=\"1.0\"?>\n" + hidden, "is not connected to the root link 'tip'");
+    EXPECT_NO_THROW(loadModelFromStrings(hidden));  // no declaration: both parsers read the comment
 }
 
 TEST(Loader, BadSrdfIsRefusedWithTheElementNamed)
