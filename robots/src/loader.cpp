@@ -19,8 +19,8 @@
 #include <functional>
 #include <limits>
 #include <set>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -281,9 +281,10 @@ void validateUrdf(const tinyxml2::XMLDocument& doc, const XmlContext& ctx)
             throw InputError(ctx.where(j) + " joint '" + jn + "' has no <parent link=...>");
         if (!child || !child->Attribute("link"))
             throw InputError(ctx.where(j) + " joint '" + jn + "' has no <child link=...>");
-        if (parent->NextSiblingElement("parent") || child->NextSiblingElement("child"))
-            throw InputError(ctx.where(j) + " joint '" + jn + "' has more than one <" +
-                             (child->NextSiblingElement("child") ? "child" : "parent") + "> (a joint has one of each)");
+        for (const char* tag : {"parent", "child"})
+            if (j->FirstChildElement(tag)->NextSiblingElement(tag))
+                throw InputError(ctx.where(j) + " joint '" + jn + "' has more than one <" + tag +
+                                 "> (a joint has one of each)");
         const std::string p = parent->Attribute("link"), c = child->Attribute("link");
         if (!linkNames.count(p))
             throw InputError(ctx.where(j) + " joint '" + jn + "' names parent link '" + p + "', which does not exist");
@@ -648,37 +649,6 @@ Model loadModelFromStrings(const std::string& urdfXml, const std::string& srdfXm
     }
     if (!urdf || !urdf->getRoot())
         throw InputError(urdfLabel + ": urdfdom could not build the kinematic tree");
-    // The checks above read the file with tinyxml2, urdfdom reads it with TinyXML 1, and the two can disagree on
-    // broken bytes (TinyXML 1 takes a UTF-8 lead byte and the '<' after it as one character, so the next tag
-    // becomes text). Use urdfdom's tree only if it holds every link urdfdom read: one it left out sits on a
-    // joint cycle, whose shared_ptrs (Link::child_links) would never be freed, so break them before refusing.
-    {
-        std::set<std::string> reached;
-        std::vector<urdf::LinkConstSharedPtr> stack{urdf->getRoot()};
-        while (!stack.empty())
-        {
-            const auto l = stack.back();
-            stack.pop_back();
-            if (!reached.insert(l->name).second)
-                continue;
-            for (const auto& c : l->child_links)
-                stack.push_back(c);
-        }
-        for (const auto& [name, link] : urdf->links_)
-            if (!reached.count(name))
-            {
-                for (auto& [n, l] : urdf->links_)
-                {
-                    l->child_links.clear();
-                    l->child_joints.clear();
-                    l->parent_joint.reset();
-                }
-                throw InputError(urdfLabel + ": as urdfdom reads the file, link '" + name +
-                                 "' is not connected to the root link '" + urdf->getRoot()->name +
-                                 "' (a joint cycle); look for stray non-ASCII bytes between the tags");
-            }
-    }
-
     Model model;
     model.name = urdf->getName();
     // Depth-first, children in the order urdfdom lists them: parents always precede children.
@@ -689,11 +659,30 @@ Model loadModelFromStrings(const std::string& urdfXml, const std::string& srdfXm
             visit(c);
     };
     visit(urdf->getRoot());
-    model.links.resize(order.size());
-    model.joints.resize(order.size());
     std::map<std::string, int> index;
     for (size_t i = 0; i < order.size(); ++i)
         index[order[i]->name] = static_cast<int>(i);
+    // The checks above read the file with tinyxml2, urdfdom reads it with TinyXML 1, and the two can disagree on
+    // broken bytes (TinyXML 1 takes a UTF-8 lead byte and the '<' after it as one character, so the next tag
+    // becomes text). Use urdfdom's tree only if it holds every link urdfdom read: one it left out sits on a
+    // joint cycle, whose shared_ptrs (Link::child_links) would never be freed, so break them before refusing.
+    if (order.size() != urdf->links_.size())
+    {
+        std::string missing;
+        for (const auto& [name, link] : urdf->links_)
+        {
+            if (missing.empty() && !index.count(name))
+                missing = name;
+            link->child_links.clear();
+            link->child_joints.clear();
+            link->parent_joint.reset();
+        }
+        throw InputError(urdfLabel + ": as urdfdom reads the file, link '" + missing +
+                         "' is not connected to the root link '" + order.front()->name +
+                         "' (a joint cycle); look for stray non-ASCII bytes between the tags");
+    }
+    model.links.resize(order.size());
+    model.joints.resize(order.size());
 
     for (size_t i = 0; i < order.size(); ++i)
     {
